@@ -1,0 +1,215 @@
+//! Batch kernels over slices: the hot paths behind the Python package, usable from Rust.
+//!
+//! Quaternions are `[T; 4]` (`[w, x, y, z]`), vectors `[T; 3]`, matrices
+//! [`Matrix3<T>`](crate::convert::matrix::Matrix3) (row-major). Every input slice has
+//! length 1 (broadcast) or the output's length; anything else is
+//! [`Error::LengthMismatch`]. Above [`PARALLEL_THRESHOLD`] elements the work is shared by
+//! rayon's threads.
+//!
+//! Functions that take rotations assume unit quaternions, as [`Rotation`] stores them
+//! (use [`normalize`] to check and normalise raw input). Fallible functions report the
+//! first failing element as [`Error::AtIndex`]; the output is then partly written.
+//!
+//! ```
+//! use quatkit::batch;
+//! let q1 = [[0.0, 0.0, 0.0, 1.0]];             // 180° about z, broadcast
+//! let q0 = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]];
+//! let mut out = [[0.0; 4]; 2];
+//! batch::compose(&q1, &q0, &mut out).unwrap();
+//! assert_eq!(out[1], [0.0, 0.0, 1.0, 0.0]);     // k i = j
+//! ```
+
+mod kernel;
+
+pub use kernel::PARALLEL_THRESHOLD;
+use kernel::{map1, map2, map3, try_map1, try_map2};
+
+use crate::convert::matrix::Matrix3;
+use crate::error::Error;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+use crate::Rotation;
+use rand::SeedableRng;
+
+#[inline]
+fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
+    Rotation::from_quaternion_unchecked(Quaternion::from_array(q))
+}
+
+/// `out[i] = q1[i] q0[i]`, the Hamilton product (for rotations: `q0` first, then `q1`).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn compose<T: Real>(q1: &[[T; 4]], q0: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+    map2(("q1", q1), ("q0", q0), out, |a, b| (Quaternion::from_array(a) * Quaternion::from_array(b)).to_array())
+}
+
+/// `out[i] = q[i] p[i] q[i]*`, vectors rotated by unit quaternions ([`Rotation::apply`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn apply<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: &mut [[T; 3]]) -> Result<(), Error> {
+    map2(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply(p))
+}
+
+/// `out[i] = q[i]* p[i] q[i]`, vectors rotated by the inverse rotations.
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn apply_inverse<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: &mut [[T; 3]]) -> Result<(), Error> {
+    map2(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply_inverse(p))
+}
+
+/// `out[i] = q[i]*`, the inverse of unit quaternions.
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn inverse<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+    map1(("q", q), out, |q| Quaternion::from_array(q).conj().to_array())
+}
+
+/// `out[i] = q[i]/‖q[i]‖`.
+///
+/// # Errors
+/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] or [`Error::NonFinite`] for the
+/// first bad element; [`Error::LengthMismatch`].
+pub fn normalize<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+    try_map1(("q", q), out, |q| Ok(Quaternion::from_array(q).normalize()?.to_array()))
+}
+
+/// `out[i]` = the canonical form of `q[i]` (`w ≥ 0`, see [`Rotation::canonical`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn canonical<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+    map1(("q", q), out, |q| rot(q).canonical().to_array())
+}
+
+/// `out[i] = q[i]/‖q[i]‖` without checks ([`Rotation::renormalize`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn renormalize<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+    map1(("q", q), out, |q| rot(q).renormalize().to_array())
+}
+
+/// `out[i] = R(q[i])` ([`Rotation::to_matrix`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn to_matrix<T: Real>(q: &[[T; 4]], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+    map1(("q", q), out, |q| rot(q).to_matrix())
+}
+
+/// `out[i]` = the quaternion of the rotation matrix `m[i]`, checked as
+/// [`Rotation::from_matrix`].
+///
+/// # Errors
+/// [`Error::AtIndex`] around [`Error::NotARotation`] / [`Error::NonFinite`];
+/// [`Error::LengthMismatch`].
+pub fn from_matrix<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), Error> {
+    try_map1(("matrices", m), out, |m| Ok(Rotation::from_matrix(m)?.to_array()))
+}
+
+/// `out[i]` = the nearest rotation to `m[i]` ([`Rotation::from_matrix_orthogonalized`]).
+///
+/// # Errors
+/// [`Error::AtIndex`] around [`Error::NonFinite`] / [`Error::NoUniqueNearestRotation`];
+/// [`Error::LengthMismatch`].
+pub fn from_matrix_orthogonalized<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), Error> {
+    try_map1(("matrices", m), out, |m| Ok(Rotation::from_matrix_orthogonalized(m)?.to_array()))
+}
+
+/// `out[i] = Exp(v[i])` ([`Rotation::from_rotvec`]).
+///
+/// # Errors
+/// [`Error::AtIndex`] around [`Error::NonFinite`]; [`Error::LengthMismatch`].
+pub fn from_rotvec<T: Real>(v: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error> {
+    try_map1(("rotvecs", v), out, |v| Ok(Rotation::from_rotvec(v)?.to_array()))
+}
+
+/// `out[i] = Log(q[i])`, rotation vectors with norm ≤ π ([`Rotation::to_rotvec`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn to_rotvec<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error> {
+    map1(("q", q), out, |q| rot(q).to_rotvec())
+}
+
+/// `out[i]` = the rotation by `angle[i]` about `axis[i]` ([`Rotation::from_axis_angle`]).
+///
+/// # Errors
+/// [`Error::AtIndex`] around [`Error::ZeroAxis`] / [`Error::NonFinite`];
+/// [`Error::LengthMismatch`].
+pub fn from_axis_angle<T: Real>(axis: &[[T; 3]], angle: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+    try_map2(("axes", axis), ("angles", angle), out, |k, a| Ok(Rotation::from_axis_angle(k, a)?.to_array()))
+}
+
+/// `axes[i], angles[i]` = the unit axis and the angle in `[0, π]` of `q[i]`
+/// ([`Rotation::to_axis_angle`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn to_axis_angle<T: Real>(q: &[[T; 4]], axes: &mut [[T; 3]], angles: &mut [T]) -> Result<(), Error> {
+    map1(("q", q), axes, |q| rot(q).to_axis_angle().0)?;
+    map1(("q", q), angles, |q| rot(q).to_axis_angle().1)
+}
+
+/// `out[i]` = the rotation angle of `q[i]` in `[0, π]` ([`Rotation::angle`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn angle<T: Real>(q: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+    map1(("q", q), out, |q| rot(q).angle())
+}
+
+/// `out[i]` = the geodesic angle between `q0[i]` and `q1[i]` ([`Rotation::angle_to`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn angle_between<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+    map2(("q0", q0), ("q1", q1), out, |a, b| rot(a).angle_to(rot(b)))
+}
+
+/// `out[i]` = the chordal distance between `q0[i]` and `q1[i]` ([`Rotation::chordal_distance`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn chordal_distance<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+    map2(("q0", q0), ("q1", q1), out, |a, b| rot(a).chordal_distance(rot(b)))
+}
+
+/// `out[i] = Slerp(q0[i], q1[i], h[i])` on the shortest path ([`Rotation::slerp`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn slerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+    map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| rot(a).slerp(rot(b), h).to_array())
+}
+
+/// `out[i] = Nlerp(q0[i], q1[i], h[i])` on the shortest path ([`Rotation::nlerp`]).
+///
+/// # Errors
+/// [`Error::LengthMismatch`].
+pub fn nlerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+    map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| rot(a).nlerp(rot(b), h).to_array())
+}
+
+/// Fills `out` with uniformly random rotations ([`Rotation::random`]), reproducibly from
+/// `seed`: element `i` comes from stream `i / 4096` of a PCG-64 generator seeded by
+/// `(seed, stream)`, so the result does not depend on the number of threads.
+pub fn random<T: Real>(out: &mut [[T; 4]], seed: u64) {
+    use rayon::prelude::*;
+    const STREAM: usize = 4096;
+    let fill = |(s, chunk): (usize, &mut [[T; 4]])| {
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed ^ (s as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        for o in chunk.iter_mut() {
+            *o = Rotation::<T>::random(&mut rng).to_array();
+        }
+    };
+    if out.len() < PARALLEL_THRESHOLD {
+        out.chunks_mut(STREAM).enumerate().for_each(fill);
+    } else {
+        out.par_chunks_mut(STREAM).enumerate().for_each(fill);
+    }
+}

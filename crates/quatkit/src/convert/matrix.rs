@@ -1,0 +1,213 @@
+//! Rotation matrices, row-major `[[T; 3]; 3]` acting on column vectors (`p' = R p`),
+//! so that `R(q1 q0) = R(q1) R(q0)`.
+//!
+//! The lecture derives `R(q)` and, for the way back, the ten products `s², x², …, sx, …, yz`
+//! — then asks "Now what?". The answer used here (Shepperd 1978, in the normalised form
+//! of Markley 2008): the largest of `s², x², y², z²` is the best-conditioned; pick the row of
+//! the symmetric 4×4 matrix `4 q qᵀ` that it heads, which is `4 q_i q`, and normalise it.
+//! Every entry of that row is a sum of matrix entries, so no square root meets a
+//! cancellation and no branch divides by a small number: the result is exact to rounding
+//! at every angle, 180° included, and never NaN for a rotation matrix.
+
+use crate::error::{check_finite, Error};
+use crate::linalg::top_eigenvector;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+use crate::Rotation;
+
+/// A 3×3 matrix, row-major: `m[row][col]`.
+pub type Matrix3<T> = [[T; 3]; 3];
+
+impl<T: Real> Rotation<T> {
+    /// The rotation matrix of the lecture,
+    /// ```text
+    /// ⎡ 1 − 2(y² + z²)   2(xy − sz)       2(xz + sy)     ⎤
+    /// ⎢ 2(xy + sz)       1 − 2(x² + z²)   2(yz − sx)     ⎥
+    /// ⎣ 2(xz − sy)       2(yz + sx)       1 − 2(x² + y²) ⎦
+    /// ```
+    ///
+    /// ```
+    /// use quatkit::Rotation;
+    /// let r = Rotation::from_axis_angle([0.0, 0.0, 1.0], std::f64::consts::FRAC_PI_2).unwrap();
+    /// let m = r.to_matrix();
+    /// assert!((m[0][1] + 1.0).abs() < 1e-15 && (m[1][0] - 1.0).abs() < 1e-15);
+    /// ```
+    pub fn to_matrix(self) -> Matrix3<T> {
+        let q = self.quaternion();
+        let (s, x, y, z) = (q.w, q.x, q.y, q.z);
+        let one = T::one();
+        let two = T::lit(2.0);
+        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (xy, xz, yz) = (x * y, x * z, y * z);
+        let (sx, sy, sz) = (s * x, s * y, s * z);
+        [
+            [one - two * (yy + zz), two * (xy - sz), two * (xz + sy)],
+            [two * (xy + sz), one - two * (xx + zz), two * (yz - sx)],
+            [two * (xz - sy), two * (yz + sx), one - two * (xx + yy)],
+        ]
+    }
+
+    /// The rotation of the rotation matrix `m`, checked: `det m > 0` and
+    /// `‖mᵀm − I‖_F ≤` [`Real::ORTHOGONALITY_TOLERANCE`].
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN/∞ entries, [`Error::NotARotation`] for a matrix that fails
+    /// the check (use [`from_matrix_orthogonalized`](Self::from_matrix_orthogonalized) to
+    /// project it onto the nearest rotation instead).
+    ///
+    /// ```
+    /// use quatkit::Rotation;
+    /// let r = Rotation::from_matrix([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]).unwrap();
+    /// assert_eq!(r.to_array(), [0.0, 0.0, 0.0, 1.0]); // exactly 180° about z
+    /// let mirror = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+    /// assert!(Rotation::from_matrix(mirror).is_err());
+    /// ```
+    pub fn from_matrix(m: Matrix3<T>) -> Result<Self, Error> {
+        Self::from_matrix_with_tolerance(m, T::ORTHOGONALITY_TOLERANCE)
+    }
+
+    /// As [`from_matrix`](Self::from_matrix) with the tolerance on `‖mᵀm − I‖_F` given.
+    ///
+    /// # Errors
+    /// As [`from_matrix`](Self::from_matrix).
+    pub fn from_matrix_with_tolerance(m: Matrix3<T>, tolerance: T) -> Result<Self, Error> {
+        check_matrix(m, tolerance)?;
+        Ok(Self::from_matrix_unchecked(m))
+    }
+
+    /// Shepperd's method on `m` without the rotation check (the fast path for matrices known
+    /// to be rotations). For a non-rotation the result is a unit quaternion that means little.
+    pub fn from_matrix_unchecked(m: Matrix3<T>) -> Self {
+        let one = T::one();
+        let tr = m[0][0] + m[1][1] + m[2][2];
+        let diag = [tr, m[0][0], m[1][1], m[2][2]];
+        let mut best = 0;
+        for i in 1..4 {
+            if diag[i] > diag[best] {
+                best = i;
+            }
+        }
+        // Row `best` of 4 q qᵀ, written with matrix entries only.
+        let v = match best {
+            0 => [one + tr, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]],
+            1 => [m[2][1] - m[1][2], one + m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0]],
+            2 => [m[0][2] - m[2][0], m[0][1] + m[1][0], one - m[0][0] + m[1][1] - m[2][2], m[1][2] + m[2][1]],
+            _ => [m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], one - m[0][0] - m[1][1] + m[2][2]],
+        };
+        let q = Quaternion::from_array(v);
+        let n = q.norm();
+        let q = if n > T::zero() && n.is_finite() { q / n } else { Quaternion::identity() };
+        Rotation::from_quaternion_unchecked(q).canonical()
+    }
+
+    /// The rotation nearest to `m` in the Frobenius norm, for any 3×3 matrix (noisy,
+    /// scaled, or even a reflection): it maximises `tr(R(q)ᵀ m) = qᵀ K q`, where
+    /// `K = [[tr m, zᵀ], [z, m + mᵀ − tr(m) I]]`, `z = (m₂₁ − m₁₂, m₀₂ − m₂₀, m₁₀ − m₀₁)`, so `q` is
+    /// the top eigenvector of `K` (Davenport's q-method; Bar-Itzhack 2000). For a proper
+    /// matrix near SO(3) this is the orthogonal factor of its polar decomposition.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for NaN/∞ entries; [`Error::NoUniqueNearestRotation`] when no
+    /// single rotation is nearest (e.g. the zero matrix).
+    ///
+    /// ```
+    /// use quatkit::Rotation;
+    /// let noisy: [[f64; 3]; 3] = [[1.0, 1e-3, 0.0], [-1e-3, 1.0, 0.0], [0.0, 0.0, 1.001]];
+    /// assert!(Rotation::from_matrix(noisy).is_err());
+    /// let r = Rotation::from_matrix_orthogonalized(noisy).unwrap();
+    /// assert!((r.angle() - 1e-3).abs() < 1e-9);
+    /// ```
+    pub fn from_matrix_orthogonalized(m: Matrix3<T>) -> Result<Self, Error> {
+        check_finite("from_matrix_orthogonalized", &m.iter().flatten().copied().collect::<Vec<_>>())?;
+        let b = m.map(|row| row.map(<T as Real>::as_f64));
+        let tr = b[0][0] + b[1][1] + b[2][2];
+        let z = [b[2][1] - b[1][2], b[0][2] - b[2][0], b[1][0] - b[0][1]];
+        let mut k = [[0.0; 4]; 4];
+        k[0][0] = tr;
+        for i in 0..3 {
+            k[0][i + 1] = z[i];
+            k[i + 1][0] = z[i];
+            for j in 0..3 {
+                k[i + 1][j + 1] = b[i][j] + b[j][i] - if i == j { tr } else { 0.0 };
+            }
+        }
+        let (v, _, _) = top_eigenvector(k)?;
+        let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
+        Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical())
+    }
+}
+
+/// `det m`.
+pub fn determinant<T: Real>(m: Matrix3<T>) -> T {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+/// `‖mᵀm − I‖_F`, how far `m` is from orthogonal.
+pub fn orthogonality_error<T: Real>(m: Matrix3<T>) -> T {
+    let mut acc = [T::zero(); 9];
+    for i in 0..3 {
+        for j in 0..3 {
+            let g = m[0][i] * m[0][j] + m[1][i] * m[1][j] + m[2][i] * m[2][j];
+            acc[3 * i + j] = g - if i == j { T::one() } else { T::zero() };
+        }
+    }
+    T::norm_of(&acc)
+}
+
+/// `Ok` when `m` is finite with `det m > 0` and `‖mᵀm − I‖_F ≤ tolerance`.
+fn check_matrix<T: Real>(m: Matrix3<T>, tolerance: T) -> Result<(), Error> {
+    check_finite("from_matrix", &m.iter().flatten().copied().collect::<Vec<_>>())?;
+    let det = determinant(m);
+    let err = orthogonality_error(m);
+    if det > T::zero() && err <= tolerance {
+        Ok(())
+    } else {
+        Err(Error::NotARotation { det: det.as_f64(), orthogonality_error: err.as_f64(), tolerance: tolerance.as_f64() })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    type R = Rotation<f64>;
+
+    #[test]
+    fn half_turns_are_exact() {
+        let cases = [
+            ([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], [0.0, 1.0, 0.0, 0.0]),
+            ([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]], [0.0, 0.0, 1.0, 0.0]),
+            ([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]], [0.0, 0.0, 0.0, 1.0]),
+            ([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]], [0.0, 0.5f64.sqrt(), 0.5f64.sqrt(), 0.0]),
+        ];
+        for (m, q) in cases {
+            let got = R::from_matrix(m).unwrap().to_array();
+            for i in 0..4 {
+                assert!((got[i] - q[i]).abs() <= 1.2e-16, "{m:?}: {got:?} vs {q:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_non_rotations_with_a_reason() {
+        let mirror = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]];
+        let err = R::from_matrix(mirror).unwrap_err();
+        assert!(matches!(err, Error::NotARotation { det, .. } if det == -1.0));
+        let scaled = [[2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]];
+        assert!(err.to_string().contains("det"));
+        assert!(R::from_matrix(scaled).is_err());
+        assert!(matches!(R::from_matrix([[f64::NAN; 3]; 3]), Err(Error::NonFinite { .. })));
+        // …but the projection takes them
+        assert!(R::from_matrix_orthogonalized(scaled).unwrap().angle() < 1e-15);
+        assert!(matches!(R::from_matrix_orthogonalized([[0.0; 3]; 3]), Err(Error::NoUniqueNearestRotation { .. })));
+    }
+
+    #[test]
+    fn orthogonalized_equals_shepperd_on_rotations() {
+        let r = R::from_axis_angle([1.0, 2.0, -0.5], 2.9).unwrap();
+        let m = r.to_matrix();
+        let a = R::from_matrix(m).unwrap();
+        let b = R::from_matrix_orthogonalized(m).unwrap();
+        assert!(a.angle_to(b) < 1e-15 && a.angle_to(r) < 1e-15);
+    }
+}

@@ -1,0 +1,111 @@
+//! The one error type of quatkit: every fallible function returns `Result<_, Error>`.
+
+use thiserror::Error as ThisError;
+
+/// Everything that can go wrong in quatkit. Messages say what was wrong and, for a
+/// batch, which element (`Error::AtIndex`) — the Python layer shows them verbatim.
+#[derive(Debug, Clone, PartialEq, ThisError)]
+#[non_exhaustive]
+pub enum Error {
+    /// A quaternion of norm zero where a unit quaternion (or an inverse) is needed.
+    #[error("{what}: the quaternion is zero (norm 0), so it has no direction or inverse")]
+    ZeroQuaternion {
+        /// What was being computed.
+        what: &'static str,
+    },
+    /// An input held NaN or infinity.
+    #[error("{what}: the input has a non-finite component (NaN or infinity): {value}")]
+    NonFinite {
+        /// What was being computed.
+        what: &'static str,
+        /// The offending value, printed.
+        value: String,
+    },
+    /// A rotation axis of length zero.
+    #[error("{what}: the rotation axis is the zero vector, which has no direction")]
+    ZeroAxis {
+        /// What was being computed.
+        what: &'static str,
+    },
+    /// A zero vector where a direction is needed.
+    #[error("{what}: a vector is zero, which has no direction")]
+    ZeroVector {
+        /// What was being computed.
+        what: &'static str,
+    },
+    /// A 3×3 matrix that is not a rotation matrix.
+    #[error(
+        "not a rotation matrix: det = {det:.3e} and ‖RᵀR − I‖_F = {orthogonality_error:.3e} \
+         (a rotation has det = +1 and ‖RᵀR − I‖_F ≤ {tolerance:.1e}); \
+         ask for orthogonalization to project it onto the nearest rotation"
+    )]
+    NotARotation {
+        /// The determinant of the matrix.
+        det: f64,
+        /// `‖RᵀR − I‖_F`.
+        orthogonality_error: f64,
+        /// The tolerance it was checked against.
+        tolerance: f64,
+    },
+    /// A matrix too far from every rotation for a unique nearest one.
+    #[error(
+        "the matrix has no unique nearest rotation (the top two eigenvalues of its 4×4 \
+         Davenport matrix are {top:.3e} and {second:.3e}); it is too far from any rotation"
+    )]
+    NoUniqueNearestRotation {
+        /// Largest eigenvalue.
+        top: f64,
+        /// Second largest eigenvalue.
+        second: f64,
+    },
+    /// Slices handed to a batch function that do not have matching lengths.
+    #[error("{what}: length mismatch: expected {expected} elements, got {found}")]
+    LengthMismatch {
+        /// Which argument.
+        what: &'static str,
+        /// The length it should have.
+        expected: usize,
+        /// The length it has.
+        found: usize,
+    },
+    /// A parameter outside the values the function accepts.
+    #[error("{what}: {message}")]
+    InvalidArgument {
+        /// Which function or argument.
+        what: &'static str,
+        /// What was wrong.
+        message: String,
+    },
+    /// An error at one element of a batch; the batch's output is unspecified.
+    #[error("element {index}: {source}")]
+    AtIndex {
+        /// The position of the first failing element.
+        index: usize,
+        /// What failed there.
+        source: Box<Error>,
+    },
+}
+
+impl Error {
+    /// Wraps `self` as the error of element `index` of a batch.
+    pub fn at(self, index: usize) -> Error {
+        Error::AtIndex { index, source: Box::new(self) }
+    }
+
+    /// The batch index this error refers to, if any.
+    pub fn index(&self) -> Option<usize> {
+        match self {
+            Error::AtIndex { index, .. } => Some(*index),
+            _ => None,
+        }
+    }
+}
+
+/// `Ok(())` when every value is finite, otherwise `Error::NonFinite` naming `what`.
+pub(crate) fn check_finite<T: crate::Real>(what: &'static str, values: &[T]) -> Result<(), Error> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::NonFinite { what, value: format!("{values:?}") })
+    }
+}

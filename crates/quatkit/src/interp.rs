@@ -1,0 +1,105 @@
+//! Interpolation between two rotations (the lecture's trajectories): Lerp, Nlerp, Slerp.
+//!
+//! * [`Rotation::lerp`] — the lecture's `Lerp(q0, q1, h) = f/‖f‖`, `f = q0(1 − h) + q1 h`,
+//!   taken literally: it follows the quaternions given, so it may take the long way round,
+//!   and its angular speed is not constant.
+//! * [`Rotation::nlerp`] — the same on the shortest path (`q1` flipped when `q0·q1 < 0`).
+//! * [`Rotation::slerp`] — constant angular speed on the shortest path:
+//!   `Slerp(q0, q1, h) = (q1 q0*)^h q0`, evaluated in the equivalent sin-weights form
+//!   `[sin((1−h)Ω) q0 + sin(hΩ) q1] / sin Ω`, with `Ω ∈ [0, π/2]` from `atan2` and the weights
+//!   written with `sinc`, so it is exact to rounding at every separation: no switch to Lerp
+//!   for nearly equal inputs, and no division by a small `sin Ω` (on the shortest path
+//!   `Ω ≤ π/2`, so nearly opposite rotations are well-conditioned too).
+
+use crate::error::Error;
+use crate::metric::aligned;
+use crate::real::Real;
+use crate::Rotation;
+
+impl<T: Real> Rotation<T> {
+    /// The lecture's Lerp: `f(q0, q1, h)/‖f‖` with `f = q0(1 − h) + q1 h`, exactly as the
+    /// stored quaternions are (no shortest-path flip).
+    ///
+    /// # Errors
+    /// [`Error::ZeroQuaternion`] where `f = 0`: `q1 = −q0` at `h = 1/2`. Use
+    /// [`nlerp`](Self::nlerp) or [`slerp`](Self::slerp), which take the shortest path.
+    pub fn lerp(self, other: Self, h: T) -> Result<Self, Error> {
+        let f = self.quaternion().lerp(other.quaternion(), h);
+        let n = f.norm();
+        if n == T::zero() {
+            return Err(Error::ZeroQuaternion { what: "lerp (q1 = -q0 at h = 1/2)" });
+        }
+        Ok(Rotation::from_quaternion_unchecked(f / n))
+    }
+
+    /// Normalised linear interpolation on the shortest path. Never fails: after the flip,
+    /// `‖f‖ ≥ 1/√2` for `h ∈ [0, 1]`.
+    pub fn nlerp(self, other: Self, h: T) -> Self {
+        let (q0, q1) = aligned(self, other);
+        let f = q0.lerp(q1, h);
+        Rotation::from_quaternion_unchecked(f / f.norm())
+    }
+
+    /// Spherical linear interpolation on the shortest path, `h ∈ [0, 1]` (other `h`
+    /// extrapolate along the same great circle). `slerp(r0, r1, 0) = r0` exactly.
+    ///
+    /// ```
+    /// use quatkit::Rotation;
+    /// let a = Rotation::<f64>::identity();
+    /// let b = Rotation::from_axis_angle([0.0, 0.0, 1.0], 2.0).unwrap();
+    /// let mid = a.slerp(b, 0.25);
+    /// assert!((mid.angle() - 0.5).abs() < 1e-15);
+    /// ```
+    pub fn slerp(self, other: Self, h: T) -> Self {
+        let (q0, q1) = aligned(self, other);
+        // Ω: the angle between q0 and q1 as 4-vectors, half the rotation angle between them.
+        let omega = T::lit(2.0) * (q0 - q1).norm().atan2((q0 + q1).norm());
+        let g = T::one() - h;
+        // sin(gΩ)/sin Ω = g·sinc(gΩ)/sinc(Ω), exact as Ω → 0.
+        let s = omega.sinc();
+        let w0 = g * (g * omega).sinc() / s;
+        let w1 = h * (h * omega).sinc() / s;
+        Rotation::from_quaternion_unchecked(q0 * w0 + q1 * w1)
+    }
+
+    /// Slerp in the lecture's power form, `(q1 q0*)^h q0`, evaluated through the rotation
+    /// vector of `q1 q0*`: `Exp(h Log(q1 q0*)) q0` (shortest path). Equal to
+    /// [`slerp`](Self::slerp) up to rounding; kept to show and test the identity.
+    pub fn slerp_power(self, other: Self, h: T) -> Self {
+        let delta = (other * self.inverse()).to_rotvec();
+        let step = Rotation::from_rotvec_unchecked([delta[0] * h, delta[1] * h, delta[2] * h]);
+        step * self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Quaternion;
+    type R = Rotation<f64>;
+
+    #[test]
+    fn slerp_is_the_lecture_power_form() {
+        let a = R::from_rotvec([0.1, 0.5, -0.3]).unwrap();
+        let b = R::from_rotvec([-1.0, 2.0, 0.7]).unwrap();
+        for h in [0.0, 0.1, 0.5, 0.77, 1.0] {
+            let s = a.slerp(b, h);
+            let lit = (b.quaternion() * a.quaternion().conj()).powf(h) * a.quaternion();
+            let lit = R::from_quaternion(lit).unwrap();
+            assert!(s.angle_to(lit) < 1e-15, "h = {h}");
+            assert!(s.angle_to(a.slerp_power(b, h)) < 1e-15);
+        }
+        assert_eq!(a.slerp(b, 0.0), a);
+    }
+
+    #[test]
+    fn lerp_without_flip_can_fail_and_nlerp_cannot() {
+        let a = R::from_rotvec([0.3, 0.0, 0.0]).unwrap();
+        let minus_a = R::from_quaternion_unchecked(-a.quaternion());
+        assert!(matches!(a.lerp(minus_a, 0.5), Err(Error::ZeroQuaternion { .. })));
+        assert!(a.nlerp(minus_a, 0.5).angle_to(a) < 1e-15);
+        assert!(a.slerp(minus_a, 0.5).angle_to(a) == 0.0);
+        let q = Quaternion::new(1.0, 0.0, 0.0, 0.0);
+        assert_eq!(q.lerp(-q, 0.5), Quaternion::zero());
+    }
+}

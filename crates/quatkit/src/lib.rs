@@ -1,0 +1,51 @@
+//! # quatkit
+//!
+//! Quaternions and 3-D rotations, numerically sound: the algebra and rotation theory of the
+//! lecture *Introduction to quaternions*, with conversions, distances, random rotations and
+//! interpolation, plus batch kernels over slices.
+//!
+//! ## Conventions
+//! * Quaternions are scalar first, `[w, x, y, z] = [s, v]`; Hamilton algebra, `ij = k`.
+//! * Rotations are active, `p' = q p q*`; `q1 * q0` means `q0` first, then `q1`;
+//!   matrices act on column vectors, so `R(q1 q0) = R(q1) R(q0)`.
+//! * Angles are in radians. `q` and `−q` are the same rotation; the canonical one has `w ≥ 0`.
+//!
+//! ## Layout
+//! | module | holds |
+//! |---|---|
+//! | [`quaternion`] | [`Quaternion`]: `+ − ×`, conjugate, norm, inverse, `exp`, `ln`, `powf` |
+//! | [`rotation`] | [`Rotation`]: apply (three ways), compose, inverse, angle, canonical form, renormalization |
+//! | [`convert`] | axis-angle, rotation matrix (Shepperd), rotation vector (exp/log map) |
+//! | [`metric`] | chordal distance and geodesic angle |
+//! | [`random`] | Haar-uniform random rotations |
+//! | [`interp`] | Lerp, Nlerp, Slerp |
+//! | [`batch`] | the same over slices, in parallel for large inputs |
+//!
+//! ```
+//! use quatkit::{Quaternion, Rotation};
+//! use std::f64::consts::FRAC_PI_2;
+//! let q0 = Rotation::from_axis_angle([1.0, 0.0, 0.0], FRAC_PI_2)?; // first
+//! let q1 = Rotation::from_axis_angle([0.0, 0.0, 1.0], FRAC_PI_2)?; // then
+//! let p = (q1 * q0).apply([0.0, 1.0, 0.0]); // y → z → z
+//! assert!((p[2] - 1.0).abs() < 1e-15);
+//! # Ok::<(), quatkit::Error>(())
+//! ```
+
+#![warn(missing_docs)]
+
+pub mod batch;
+pub mod convert;
+pub mod error;
+pub mod interp;
+mod linalg;
+pub mod metric;
+pub mod quaternion;
+pub mod random;
+pub mod real;
+pub mod rotation;
+
+pub use convert::matrix::Matrix3;
+pub use error::Error;
+pub use quaternion::Quaternion;
+pub use real::Real;
+pub use rotation::Rotation;

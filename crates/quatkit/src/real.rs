@@ -1,0 +1,184 @@
+//! The scalar types quatkit computes in: `f32` and `f64`.
+//!
+//! [`Real`] is a sealed trait over [`num_traits::Float`] that adds the few
+//! numerical helpers the rest of the crate needs and that `Float` lacks: an
+//! overflow- and underflow-safe Euclidean norm, a small-argument-safe `sinc`,
+//! standard-normal sampling, and per-type tolerances.
+
+use core::fmt::{Debug, Display};
+use num_traits::{Float, FloatConst};
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+mod private {
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
+}
+
+/// A floating-point scalar quatkit works in (implemented for `f32` and `f64` only).
+pub trait Real:
+    Float + FloatConst + Debug + Display + Default + Send + Sync + 'static + private::Sealed
+{
+    /// Default tolerance on `‖RᵀR − I‖_F` when a matrix is checked for being a rotation
+    /// (`1e-6` for `f64`, `1e-4` for `f32`).
+    const ORTHOGONALITY_TOLERANCE: Self;
+
+    /// Converts an `f64` literal to `Self` (rounding to nearest for `f32`).
+    fn lit(x: f64) -> Self;
+
+    /// Converts `self` to `f64` (exact).
+    fn as_f64(self) -> f64;
+
+    /// Euclidean norm `sqrt(Σ xᵢ²)` that neither overflows nor underflows when the
+    /// result is representable: `|(1e200, 1e200)| = 1.414…e200`, `|(1e-200)| = 1e-200`.
+    ///
+    /// `f64` sums squares directly when that is safe and otherwise rescales by an exact
+    /// power of two; `f32` sums in `f64`, where no `f32` input can overflow or underflow.
+    /// Error: at most about one ulp.
+    fn norm_of(xs: &[Self]) -> Self;
+
+    /// Draws one sample of the standard normal distribution N(0, 1).
+    fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> Self;
+
+    /// `sin(x)/x`, with `sinc(0) = 1`, accurate to a few ulp for every `x`: below
+    /// `(5040 ε)^(1/6)` it uses the Taylor polynomial `1 − x²/6 + x⁴/120` (the next
+    /// term is below ε there), elsewhere the direct quotient.
+    fn sinc(self) -> Self {
+        let x2 = self * self;
+        if x2 * x2 * x2 < Self::lit(5040.0) * Self::epsilon() {
+            Self::one() - x2 / Self::lit(6.0) + x2 * x2 / Self::lit(120.0)
+        } else {
+            self.sin() / self
+        }
+    }
+}
+
+impl Real for f64 {
+    const ORTHOGONALITY_TOLERANCE: f64 = 1e-6;
+
+    #[inline]
+    fn lit(x: f64) -> f64 {
+        x
+    }
+
+    #[inline]
+    fn as_f64(self) -> f64 {
+        self
+    }
+
+    #[inline]
+    fn norm_of(xs: &[f64]) -> f64 {
+        // 2^-900 < s < 2^900: every term that matters is a normal number and no
+        // square overflows, so the direct sum is accurate.
+        const LOW: f64 = f64::from_bits((1023 - 900) << 52); // 2^-900
+        const HIGH: f64 = f64::from_bits((1023 + 900) << 52); // 2^900
+        let s: f64 = xs.iter().map(|x| x * x).sum();
+        if s > LOW && s < HIGH {
+            return s.sqrt();
+        }
+        let m = xs.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        if xs.iter().any(|x| x.is_nan()) {
+            return f64::NAN;
+        }
+        if m == 0.0 || m.is_infinite() {
+            return m;
+        }
+        // Rescale by an exact power of two so the largest entry lands near 1.
+        const TWO_POW_600: f64 = f64::from_bits((1023 + 600) << 52);
+        const TWO_POW_M600: f64 = f64::from_bits((1023 - 600) << 52);
+        let (up, down) = if m > 1.0 { (TWO_POW_M600, TWO_POW_600) } else { (TWO_POW_600, TWO_POW_M600) };
+        let s: f64 = xs.iter().map(|x| (x * up) * (x * up)).sum();
+        s.sqrt() * down
+    }
+
+    #[inline]
+    fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> f64 {
+        StandardNormal.sample(rng)
+    }
+}
+
+impl Real for f32 {
+    const ORTHOGONALITY_TOLERANCE: f32 = 1e-4;
+
+    #[inline]
+    fn lit(x: f64) -> f32 {
+        x as f32
+    }
+
+    #[inline]
+    fn as_f64(self) -> f64 {
+        self as f64
+    }
+
+    #[inline]
+    fn norm_of(xs: &[f32]) -> f32 {
+        let s: f64 = xs.iter().map(|&x| (x as f64) * (x as f64)).sum();
+        s.sqrt() as f32
+    }
+
+    #[inline]
+    fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> f32 {
+        StandardNormal.sample(rng)
+    }
+}
+
+/// 3-vector helpers used throughout (plain arrays, as the public API uses `[T; 3]`).
+pub(crate) mod vec3 {
+    use super::Real;
+
+    #[inline]
+    pub fn dot<T: Real>(a: [T; 3], b: [T; 3]) -> T {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    }
+
+    #[inline]
+    pub fn cross<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
+        [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    }
+
+    #[inline]
+    pub fn scale<T: Real>(a: [T; 3], s: T) -> [T; 3] {
+        [a[0] * s, a[1] * s, a[2] * s]
+    }
+
+    #[inline]
+    pub fn add<T: Real>(a: [T; 3], b: [T; 3]) -> [T; 3] {
+        [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+    }
+
+    #[inline]
+    pub fn norm<T: Real>(a: [T; 3]) -> T {
+        T::norm_of(&a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn norm_survives_extreme_magnitudes() {
+        assert_eq!(f64::norm_of(&[1e-200, 0.0, 0.0, 0.0]), 1e-200);
+        let big = f64::norm_of(&[1e200, 1e200, 0.0, 0.0]);
+        assert!((big / 1e200 - 2f64.sqrt()).abs() < 4e-16, "{big}");
+        assert_eq!(f64::norm_of(&[3.0, 4.0]), 5.0);
+        assert_eq!(f64::norm_of(&[5e-324, 0.0]), 5e-324);
+        assert_eq!(f64::norm_of(&[f64::INFINITY, 1.0]), f64::INFINITY);
+        assert!(f64::norm_of(&[f64::NAN, 1.0]).is_nan());
+        assert_eq!(f64::norm_of(&[0.0, -0.0]), 0.0);
+        assert_eq!(f32::norm_of(&[3e30, 4e30]), 5e30);
+        assert_eq!(f32::norm_of(&[3e-30, 4e-30]), 5e-30);
+    }
+
+    #[test]
+    fn sinc_is_continuous_across_the_switch() {
+        let t = (5040.0 * f64::EPSILON).powf(1.0 / 6.0);
+        for x in [t * (1.0 - 1e-12), t, t * (1.0 + 1e-12)] {
+            let direct = x.sin() / x;
+            assert!((x.sinc() - direct).abs() < 2e-16, "{x}");
+        }
+        assert_eq!(0.0f64.sinc(), 1.0);
+        assert_eq!(1e-300f64.sinc(), 1.0);
+    }
+}
