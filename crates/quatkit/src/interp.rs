@@ -12,6 +12,7 @@
 //!   `Ω ≤ π/2`, so nearly opposite rotations are well-conditioned too).
 
 use crate::error::Error;
+use crate::convert::rotvec::log_unit;
 use crate::metric::aligned;
 use crate::real::Real;
 use crate::Rotation;
@@ -66,9 +67,12 @@ impl<T: Real> Rotation<T> {
     /// vector of `q1 q0*`: `Exp(h Log(q1 q0*)) q0` (shortest path). Equal to
     /// [`slerp`](Self::slerp) up to rounding; kept to show and test the identity.
     pub fn slerp_power(self, other: Self, h: T) -> Self {
-        let delta = (other * self.inverse()).to_rotvec();
+        let (q0, q1) = aligned(self, other);
+        // q1 q0* has scalar part q0·q1 ≥ 0: its logarithm is the short way (a half turn
+        // exactly keeps the direction it is given, as the sin-weights form does).
+        let delta = log_unit(q1 * q0.conj());
         let step = Rotation::from_rotvec_unchecked([delta[0] * h, delta[1] * h, delta[2] * h]);
-        step * self
+        step * Rotation::from_quaternion_unchecked(q0)
     }
 }
 

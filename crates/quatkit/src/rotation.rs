@@ -7,7 +7,7 @@
 //! Conversions live in [`crate::convert`], distances in [`crate::metric`],
 //! interpolation in [`crate::interp`] and random sampling in [`crate::random`].
 
-use crate::error::Error;
+use crate::error::{check_finite, Error};
 use crate::quaternion::Quaternion;
 use crate::real::{vec3, Real};
 use core::ops::{Mul, MulAssign};
@@ -44,7 +44,9 @@ impl<T: Real> Rotation<T> {
         Rotation { q: Quaternion::identity() }
     }
 
-    /// The rotation of the unit quaternion `q/‖q‖`.
+    /// The rotation of the unit quaternion `q/‖q‖`. A `q` whose norm is already 1 to within
+    /// one ulp is kept bit for bit (dividing it by its rounded norm would only add rounding),
+    /// so unit data round-trips exactly.
     ///
     /// # Errors
     /// [`Error::NonFinite`] or [`Error::ZeroQuaternion`], as [`Quaternion::normalize`].
@@ -55,7 +57,15 @@ impl<T: Real> Rotation<T> {
     /// assert_eq!(r, Rotation::identity());
     /// ```
     pub fn from_quaternion(q: Quaternion<T>) -> Result<Self, Error> {
-        Ok(Rotation { q: q.normalize()? })
+        check_finite("rotation from quaternion", &q.to_array())?;
+        let n = q.norm();
+        if n == T::zero() {
+            return Err(Error::ZeroQuaternion { what: "rotation from quaternion" });
+        }
+        if (n - T::one()).abs() <= T::epsilon() {
+            return Ok(Rotation { q });
+        }
+        Ok(Rotation { q: q / n })
     }
 
     /// Wraps `q` as it is. The caller promises `‖q‖ = 1` (to rounding); other methods

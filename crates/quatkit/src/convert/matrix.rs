@@ -25,6 +25,9 @@ impl<T: Real> Rotation<T> {
     /// ⎢ 2(xy + sz)       1 − 2(x² + z²)   2(yz − sx)     ⎥
     /// ⎣ 2(xz − sy)       2(yz + sx)       1 − 2(x² + y²) ⎦
     /// ```
+    /// evaluated with `2/‖q‖²` in place of `2`, which is the same for a unit `q` and makes the
+    /// result the exact `R(q/‖q‖)` (to rounding) when `q` is off unit norm by an ulp or two:
+    /// `1 − 2(y² + z²)` alone is off by `4δ` when `‖q‖ = 1 + δ`.
     ///
     /// ```
     /// use quatkit::Rotation;
@@ -36,7 +39,7 @@ impl<T: Real> Rotation<T> {
         let q = self.quaternion();
         let (s, x, y, z) = (q.w, q.x, q.y, q.z);
         let one = T::one();
-        let two = T::lit(2.0);
+        let two = T::lit(2.0) / q.dot(q);
         let (xx, yy, zz) = (x * x, y * y, z * z);
         let (xy, xz, yz) = (x * y, x * z, y * z);
         let (sx, sy, sz) = (s * x, s * y, s * z);

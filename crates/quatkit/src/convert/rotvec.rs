@@ -39,12 +39,18 @@ impl<T: Real> Rotation<T> {
     /// `θ = π` the direction follows [`Rotation::canonical`].
     #[inline]
     pub fn to_rotvec(self) -> [T; 3] {
-        let q = self.canonical().quaternion();
-        let v = q.vector();
-        let n = vec3::norm(v);
-        if n == T::zero() {
-            return [T::zero(); 3];
-        }
-        vec3::scale(v, T::lit(2.0) * n.atan2(q.w) / n)
+        log_unit(self.canonical().quaternion())
     }
+}
+
+/// `2 atan2(‖v‖, s) v/‖v‖` for a unit quaternion as it is (no canonical sign): the rotation
+/// vector of angle in `[0, π]` for `s ≥ 0`, in `(π, 2π]` for `s < 0`.
+#[inline]
+pub(crate) fn log_unit<T: Real>(q: Quaternion<T>) -> [T; 3] {
+    let v = q.vector();
+    let n = vec3::norm(v);
+    if n == T::zero() {
+        return [T::zero(); 3];
+    }
+    vec3::scale(v, T::lit(2.0) * n.atan2(q.w) / n)
 }
