@@ -169,6 +169,20 @@ fn compose(c: &mut Criterion) {
     g.bench_function("glam", |bch| bch.iter(|| black_box(ga) * black_box(gb)));
     g.bench_function("nalgebra", |bch| bch.iter(|| black_box(na_a) * black_box(na_b)));
     g.finish();
+    const K: usize = 256;
+    let rs = random_rotations(&mut rng(), 2 * K);
+    let qk: Vec<(Rotation<f64>, Rotation<f64>)> = (0..K).map(|i| (rs[2*i], rs[2*i+1])).collect();
+    let gk: Vec<(DQuat, DQuat)> = qk.iter().map(|&(a, b)| (to_glam_q(a), to_glam_q(b))).collect();
+    let nk: Vec<_> = qk.iter().map(|&(a, b)| (to_na_q(a), to_na_q(b))).collect();
+    let mut oq = vec![Rotation::identity(); K];
+    let mut og = vec![DQuat::IDENTITY; K];
+    let mut on = vec![na::UnitQuaternion::identity(); K];
+    let mut g = c.benchmark_group("compose_pool");
+    g.throughput(Throughput::Elements(K as u64));
+    g.bench_function("quatkit", |bch| bch.iter(|| for (o, &(a, b)) in black_box(&mut oq).iter_mut().zip(black_box(&qk)) { *o = a * b; }));
+    g.bench_function("glam", |bch| bch.iter(|| for (o, &(a, b)) in black_box(&mut og).iter_mut().zip(black_box(&gk)) { *o = a * b; }));
+    g.bench_function("nalgebra", |bch| bch.iter(|| for (o, &(a, b)) in black_box(&mut on).iter_mut().zip(black_box(&nk)) { *o = a * b; }));
+    g.finish();
 }
 
 fn rotate_vector(c: &mut Criterion) {

@@ -62,10 +62,17 @@ impl<T: Real> Rotation<T> {
         if n == T::zero() {
             return Err(Error::ZeroQuaternion { what: "rotation from quaternion" });
         }
+        Ok(Self::from_nearly_unit(q, n))
+    }
+
+    /// `q` itself when its norm `n` is 1 to within one ulp, else `q / n`.
+    #[inline]
+    pub(crate) fn from_nearly_unit(q: Quaternion<T>, n: T) -> Self {
         if (n - T::one()).abs() <= T::epsilon() {
-            return Ok(Rotation { q });
+            Rotation { q }
+        } else {
+            Rotation { q: q / n }
         }
-        Ok(Rotation { q: q / n })
     }
 
     /// Wraps `q` as it is. The caller promises `‖q‖ = 1` (to rounding); other methods

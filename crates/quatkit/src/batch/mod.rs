@@ -19,6 +19,7 @@
 //! assert_eq!(out[1], [0.0, 0.0, 1.0, 0.0]);     // k i = j
 //! ```
 
+pub mod algebra;
 mod kernel;
 
 pub use kernel::PARALLEL_THRESHOLD;

@@ -27,7 +27,9 @@ impl<T: Real> Rotation<T> {
         let half = angle * T::lit(0.5);
         let (s, c) = half.sin_cos();
         let k = [axis[0] / n, axis[1] / n, axis[2] / n];
-        Ok(Rotation::from_quaternion_unchecked(Quaternion::from_parts(c, vec3::scale(k, s))))
+        // k̂ carries up to ~1.5 ulp of norm error; bring q back to within an ulp of unit.
+        let q = Quaternion::from_parts(c, vec3::scale(k, s));
+        Ok(Rotation::from_nearly_unit(q, q.norm()))
     }
 
     /// The unit axis `k̂` and angle `θ ∈ [0, π]` of the rotation: `θ = 2 atan2(‖v‖, s)` on the
