@@ -307,6 +307,7 @@ impl<T: Real> Mul for Quaternion<T> {
 impl<T: Real> Div for Quaternion<T> {
     type Output = Self;
     #[inline]
+    #[allow(clippy::suspicious_arithmetic_impl)] // division is multiplication by the inverse
     fn div(self, o: Self) -> Self {
         self * o.inverse_unchecked()
     }

@@ -204,7 +204,7 @@ fn float32_paths_are_float32_accurate() {
         let v = arr::<3>(&c["v"]);
         let v32 = v.map(|x| x as f32);
         let n32 = f32::norm_of(&v32);
-        if n32 < 1e-30 || n32 >= std::f32::consts::PI {
+        if !(1e-30..std::f32::consts::PI).contains(&n32) {
             continue; // below the f32 range, or past π once rounded to f32 (then the log is the other way round)
         }
         let back = Rotation::<f32>::from_rotvec(v32).unwrap().to_rotvec().map(|x| x as f64);
