@@ -47,12 +47,17 @@ pub enum Error {
         /// The tolerance it was checked against.
         tolerance: f64,
     },
-    /// A matrix too far from every rotation for a unique nearest one.
+    /// An estimate (nearest rotation, Wahba's problem, mean) whose answer is not unique:
+    /// the top two eigenvalues of its symmetric 4×4 matrix are equal to rounding.
     #[error(
-        "the matrix has no unique nearest rotation (the top two eigenvalues of its 4×4 \
-         Davenport matrix are {top:.3e} and {second:.3e}); it is too far from any rotation"
+        "{what}: the answer is not unique (the top two eigenvalues of its 4×4 matrix are \
+         {top:.3e} and {second:.3e}); {hint}"
     )]
-    NoUniqueNearestRotation {
+    NotUnique {
+        /// What was being computed.
+        what: &'static str,
+        /// Why this input is degenerate, and what to do.
+        hint: &'static str,
         /// Largest eigenvalue.
         top: f64,
         /// Second largest eigenvalue.

@@ -10,11 +10,15 @@ use nalgebra::{Matrix4, SymmetricEigen};
 /// unit 4-vector, with the two largest eigenvalues `(λ1, λ2)`.
 ///
 /// # Errors
-/// [`Error::NonFinite`] if `k` has NaN/∞; [`Error::NoUniqueNearestRotation`] if `λ1 − λ2`
-/// is within rounding of zero, when the top eigenvector is not determined.
-pub(crate) fn top_eigenvector(k: [[f64; 4]; 4]) -> Result<([f64; 4], f64, f64), Error> {
+/// [`Error::NonFinite`] if `k` has NaN/∞; [`Error::NotUnique`] (with `what` and `hint`) if
+/// `λ1 − λ2` is within rounding of zero, when the top eigenvector is not determined.
+pub(crate) fn top_eigenvector(
+    k: [[f64; 4]; 4],
+    what: &'static str,
+    hint: &'static str,
+) -> Result<([f64; 4], f64, f64), Error> {
     let flat: Vec<f64> = k.iter().flatten().copied().collect();
-    crate::error::check_finite("symmetric eigenproblem", &flat)?;
+    crate::error::check_finite(what, &flat)?;
     let m = Matrix4::from_row_slice(&flat);
     let scale = m.abs().max().max(f64::MIN_POSITIVE);
     let eig = SymmetricEigen::try_new(m, f64::EPSILON * 0.5, 1000).ok_or(Error::InvalidArgument {
@@ -25,8 +29,27 @@ pub(crate) fn top_eigenvector(k: [[f64; 4]; 4]) -> Result<([f64; 4], f64, f64), 
     order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
     let (top, second) = (eig.eigenvalues[order[0]], eig.eigenvalues[order[1]]);
     if top - second <= 64.0 * f64::EPSILON * scale {
-        return Err(Error::NoUniqueNearestRotation { top, second });
+        return Err(Error::NotUnique { what, hint, top, second });
     }
     let v = eig.eigenvectors.column(order[0]);
     Ok(([v[0], v[1], v[2], v[3]], top, second))
+}
+
+/// Davenport's matrix `K` of a 3×3 `b` (row-major): `qᵀ K q = tr(R(q)ᵀ b)` for every unit
+/// `q`, with `K = [[tr b, zᵀ], [z, b + bᵀ − tr(b) I]]`, `z = (b₂₁ − b₁₂, b₀₂ − b₂₀, b₁₀ − b₀₁)`.
+/// Its top eigenvector is the rotation that maximises `tr(Rᵀ b)`: the nearest rotation to
+/// `b`, and the solution of Wahba's problem for `b = Σ wᵢ aᵢ bᵢᵀ`.
+pub(crate) fn davenport_matrix(b: [[f64; 3]; 3]) -> [[f64; 4]; 4] {
+    let tr = b[0][0] + b[1][1] + b[2][2];
+    let z = [b[2][1] - b[1][2], b[0][2] - b[2][0], b[1][0] - b[0][1]];
+    let mut k = [[0.0; 4]; 4];
+    k[0][0] = tr;
+    for i in 0..3 {
+        k[0][i + 1] = z[i];
+        k[i + 1][0] = z[i];
+        for j in 0..3 {
+            k[i + 1][j + 1] = b[i][j] + b[j][i] - if i == j { tr } else { 0.0 };
+        }
+    }
+    k
 }

@@ -115,7 +115,7 @@ pub fn from_matrix<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), 
 /// `out[i]` = the nearest rotation to `m[i]` ([`Rotation::from_matrix_orthogonalized`]).
 ///
 /// # Errors
-/// [`Error::AtIndex`] around [`Error::NonFinite`] / [`Error::NoUniqueNearestRotation`];
+/// [`Error::AtIndex`] around [`Error::NonFinite`] / [`Error::NotUnique`];
 /// [`Error::LengthMismatch`].
 pub fn from_matrix_orthogonalized<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), Error> {
     try_map1(("matrices", m), out, |m| Ok(Rotation::from_matrix_orthogonalized(m)?.to_array()))

@@ -10,7 +10,7 @@
 //! at every angle, 180° included, and never NaN for a rotation matrix.
 
 use crate::error::{check_finite, Error};
-use crate::linalg::top_eigenvector;
+use crate::linalg::{davenport_matrix, top_eigenvector};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::Rotation;
@@ -110,7 +110,7 @@ impl<T: Real> Rotation<T> {
     /// matrix near SO(3) this is the orthogonal factor of its polar decomposition.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for NaN/∞ entries; [`Error::NoUniqueNearestRotation`] when no
+    /// [`Error::NonFinite`] for NaN/∞ entries; [`Error::NotUnique`] when no
     /// single rotation is nearest (e.g. the zero matrix).
     ///
     /// ```
@@ -122,19 +122,8 @@ impl<T: Real> Rotation<T> {
     /// ```
     pub fn from_matrix_orthogonalized(m: Matrix3<T>) -> Result<Self, Error> {
         check_finite("from_matrix_orthogonalized", &m.iter().flatten().copied().collect::<Vec<_>>())?;
-        let b = m.map(|row| row.map(<T as Real>::as_f64));
-        let tr = b[0][0] + b[1][1] + b[2][2];
-        let z = [b[2][1] - b[1][2], b[0][2] - b[2][0], b[1][0] - b[0][1]];
-        let mut k = [[0.0; 4]; 4];
-        k[0][0] = tr;
-        for i in 0..3 {
-            k[0][i + 1] = z[i];
-            k[i + 1][0] = z[i];
-            for j in 0..3 {
-                k[i + 1][j + 1] = b[i][j] + b[j][i] - if i == j { tr } else { 0.0 };
-            }
-        }
-        let (v, _, _) = top_eigenvector(k)?;
+        let k = davenport_matrix(m.map(|row| row.map(<T as Real>::as_f64)));
+        let (v, _, _) = top_eigenvector(k, "from_matrix_orthogonalized", "the matrix is too far from any rotation")?;
         let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
         Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical())
     }
@@ -202,7 +191,7 @@ mod tests {
         assert!(matches!(R::from_matrix([[f64::NAN; 3]; 3]), Err(Error::NonFinite { .. })));
         // …but the projection takes them
         assert!(R::from_matrix_orthogonalized(scaled).unwrap().angle() < 1e-15);
-        assert!(matches!(R::from_matrix_orthogonalized([[0.0; 3]; 3]), Err(Error::NoUniqueNearestRotation { .. })));
+        assert!(matches!(R::from_matrix_orthogonalized([[0.0; 3]; 3]), Err(Error::NotUnique { .. })));
     }
 
     #[test]

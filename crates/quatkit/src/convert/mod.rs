@@ -10,5 +10,6 @@
 //! their documentation.
 
 pub mod axis_angle;
+pub mod euler;
 pub mod matrix;
 pub mod rotvec;
