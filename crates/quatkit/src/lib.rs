@@ -36,6 +36,7 @@
 pub mod batch;
 pub mod convert;
 pub mod error;
+pub mod estimate;
 pub mod interp;
 mod linalg;
 pub mod metric;

@@ -21,8 +21,10 @@
 
 pub mod algebra;
 mod kernel;
+mod representations;
 
 pub use kernel::PARALLEL_THRESHOLD;
+pub use representations::{from_euler, from_gibbs, from_mrp, from_two_vectors, mean, to_euler, to_gibbs, to_mrp};
 use kernel::{map1, map2, map3, try_map1, try_map2};
 
 use crate::convert::matrix::Matrix3;

@@ -163,7 +163,7 @@ impl<T: Real> Rotation<T> {
     ///
     /// ```
     /// use quatkit::Rotation;
-    /// let r = Rotation::from_euler("ZYX", &[0.3, -0.2, 1.1]).unwrap();
+    /// let r = Rotation::from_euler("ZYX", &[0.3f64, -0.2, 1.1]).unwrap();
     /// let back = r.to_euler("ZYX").unwrap();
     /// assert!((back.angles[0] - 0.3).abs() < 1e-15 && (back.angles[2] - 1.1).abs() < 1e-15);
     /// let same = Rotation::from_euler("xyz", &[1.1, -0.2, 0.3]).unwrap();

@@ -1,0 +1,118 @@
+//! Wahba's problem: the rotation `R` that minimises `Σ wᵢ |aᵢ − R bᵢ|²` (scipy's
+//! `align_vectors(a, b)`: `R` maps the `b` vectors onto the `a` vectors).
+//!
+//! Davenport's q-method (Davenport 1968; Markley & Crassidis, *Fundamentals of Spacecraft
+//! Attitude Determination and Control*, §5.5): the loss is `Σ wᵢ(|aᵢ|² + |bᵢ|²) − 2 tr(Rᵀ B)`
+//! with `B = Σ wᵢ aᵢ bᵢᵀ`, and `tr(R(q)ᵀ B) = qᵀ K q` for Davenport's symmetric 4×4 `K`, so the
+//! optimum is the top eigenvector of `K` — always a proper rotation (det +1), mirrored data
+//! included, and exact for 180° rotations (no Cayley/Gibbs singularity).
+
+use crate::error::{check_finite, Error};
+use crate::linalg::{davenport_matrix, top_eigenvector};
+use crate::quaternion::Quaternion;
+use crate::real::{vec3, Real};
+use crate::Rotation;
+
+impl<T: Real> Rotation<T> {
+    /// The rotation that best maps the vectors `b` onto `a`, and the root of the weighted
+    /// sum of squared distances `rssd = √(Σ wᵢ |aᵢ − R bᵢ|²)`. `weights = None` weighs all
+    /// pairs 1. A single pair (or a single non-zero weight) has no unique answer; quatkit
+    /// then returns the shortest arc from `b` to `a` ([`Rotation::from_two_vectors`]).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] for `a`, `b`, `weights` of different lengths;
+    /// [`Error::InvalidArgument`] for no vectors, or negative or all-zero weights;
+    /// [`Error::NonFinite`]; [`Error::NotUnique`] when the vectors do not determine the
+    /// rotation (e.g. all parallel).
+    ///
+    /// ```
+    /// use quatkit::Rotation;
+    /// let truth = Rotation::from_rotvec([0.2, -1.0, 2.5]).unwrap();
+    /// let b = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.3, 0.2, -1.0]];
+    /// let a = b.map(|v| truth.apply(v));
+    /// let (r, rssd) = Rotation::align_vectors(&a, &b, None).unwrap();
+    /// assert!(r.angle_to(truth) < 1e-15 && rssd < 1e-15);
+    /// ```
+    pub fn align_vectors(a: &[[T; 3]], b: &[[T; 3]], weights: Option<&[T]>) -> Result<(Self, T), Error> {
+        const WHAT: &str = "align_vectors";
+        if a.len() != b.len() {
+            return Err(Error::LengthMismatch { what: "align_vectors: b", expected: a.len(), found: b.len() });
+        }
+        if a.is_empty() {
+            return Err(Error::InvalidArgument { what: WHAT, message: "no vectors given".into() });
+        }
+        if let Some(w) = weights {
+            if w.len() != a.len() {
+                return Err(Error::LengthMismatch { what: "align_vectors: weights", expected: a.len(), found: w.len() });
+            }
+            check_finite(WHAT, w)?;
+            if w.iter().any(|x| *x < T::zero()) || w.iter().all(|x| *x == T::zero()) {
+                return Err(Error::InvalidArgument { what: WHAT, message: "weights must be non-negative and not all zero".into() });
+            }
+        }
+        for (x, y) in a.iter().zip(b) {
+            check_finite(WHAT, &[x[0], x[1], x[2], y[0], y[1], y[2]])?;
+        }
+        let weight = |i: usize| weights.map_or(T::one(), |w| w[i]);
+        let used: Vec<usize> = (0..a.len()).filter(|&i| weight(i) > T::zero()).collect();
+        let r = if used.len() == 1 {
+            Rotation::from_two_vectors(b[used[0]], a[used[0]])?
+        } else {
+            let mut m = [[0.0f64; 3]; 3];
+            for &n in &used {
+                let w = weight(n).as_f64();
+                for i in 0..3 {
+                    for j in 0..3 {
+                        m[i][j] += w * a[n][i].as_f64() * b[n][j].as_f64();
+                    }
+                }
+            }
+            let hint = "the vectors do not determine the rotation (are they all parallel?)";
+            let (v, _, _) = top_eigenvector(davenport_matrix(m), WHAT, hint)?;
+            let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
+            Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical()
+        };
+        let sum: f64 = (0..a.len())
+            .map(|n| {
+                let d = vec3::add(a[n], vec3::scale(r.apply(b[n]), -T::one()));
+                weight(n).as_f64() * vec3::dot(d, d).as_f64()
+            })
+            .sum();
+        Ok((r, T::lit(sum.sqrt())))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    type R = Rotation<f64>;
+
+    #[test]
+    fn recovers_half_turns_and_stays_proper_for_mirrors() {
+        let b = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]];
+        for axis in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 2.0, -2.0]] {
+            let truth = R::from_axis_angle(axis, std::f64::consts::PI).unwrap();
+            let a = b.map(|v| truth.apply(v));
+            let (r, rssd) = R::align_vectors(&a, &b, None).unwrap();
+            assert!(r.angle_to(truth) < 1e-15, "{axis:?}: {}", r.angle_to(truth));
+            assert!(rssd < 1e-14);
+        }
+        let b2 = [[1.0, 0.2, 0.0], [0.0, 2.0, 0.1], [0.3, 0.0, 0.5], [0.3, -0.2, 1.0]];
+        let mirrored = b2.map(|v| [v[0], v[1], -v[2]]);
+        let (r, rssd) = R::align_vectors(&mirrored, &b2, None).unwrap();
+        let m = r.to_matrix();
+        assert!((crate::convert::matrix::determinant(m) - 1.0).abs() < 1e-15);
+        assert!(rssd > 1.0);
+    }
+
+    #[test]
+    fn degenerate_inputs() {
+        let a = [[1.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+        assert!(matches!(R::align_vectors(&a, &a, None), Err(Error::NotUnique { .. })));
+        let (r, _) = R::align_vectors(&[[0.0, 1.0, 0.0]], &[[1.0, 0.0, 0.0]], None).unwrap();
+        assert!((r.apply([1.0, 0.0, 0.0])[1] - 1.0).abs() < 1e-15, "single pair: shortest arc");
+        assert!(R::align_vectors(&a, &a[..1], None).is_err());
+        assert!(R::align_vectors(&a, &a, Some(&[1.0, -1.0])).is_err());
+        assert!(R::align_vectors::<>(&[], &[], None).is_err());
+    }
+}
