@@ -19,7 +19,7 @@ impl<T: Real> Rotation<T> {
     ///
     /// ```
     /// use quatkit::Rotation;
-    /// let a = Rotation::from_rotvec([0.0, 0.0, 0.1]).unwrap();
+    /// let a = Rotation::from_rotvec([0.0f64, 0.0, 0.1]).unwrap();
     /// let b = Rotation::from_rotvec([0.0, 0.0, 0.3]).unwrap();
     /// let m = Rotation::mean(&[a, b], None).unwrap();
     /// assert!((m.to_rotvec()[2] - 0.2).abs() < 1e-15);

@@ -55,7 +55,7 @@ impl<T: Real> Rotation<T> {
     ///
     /// ```
     /// use quatkit::Rotation;
-    /// let r = Rotation::from_two_vectors([1.0, 0.0, 0.0], [0.0, 2.0, 0.0]).unwrap();
+    /// let r = Rotation::from_two_vectors([1.0f64, 0.0, 0.0], [0.0, 2.0, 0.0]).unwrap();
     /// let p = r.apply([1.0, 0.0, 0.0]);
     /// assert!(p[0].abs() < 1e-16 && (p[1] - 1.0).abs() < 1e-16);
     /// ```
