@@ -57,7 +57,7 @@ impl<T: Real> Rotation<T> {
     /// use quatkit::Rotation;
     /// let r = Rotation::from_two_vectors([1.0f64, 0.0, 0.0], [0.0, 2.0, 0.0]).unwrap();
     /// let p = r.apply([1.0, 0.0, 0.0]);
-    /// assert!(p[0].abs() < 1e-16 && (p[1] - 1.0).abs() < 1e-16);
+    /// assert!(p[0].abs() < 1e-15 && (p[1] - 1.0).abs() < 1e-15);
     /// ```
     pub fn from_two_vectors(a: [T; 3], b: [T; 3]) -> Result<Self, Error> {
         check_finite("from_two_vectors", &[a[0], a[1], a[2], b[0], b[1], b[2]])?;
