@@ -1,0 +1,43 @@
+# quatkit: make venv | build | test | demo | bench
+# Everything is bootstrapped from python3 + cargo: the venv, the extension, the test tools.
+
+PYTHON ?= python3
+VENV   := .venv
+VPY    := $(abspath $(VENV))/bin/python
+STAMP  := $(VENV)/.deps-stamp
+export PYO3_PYTHON := $(VPY)
+export VIRTUAL_ENV := $(abspath $(VENV))
+PIP    := $(VPY) -m pip -q --disable-pip-version-check
+
+.PHONY: venv build test test-rust test-python demo bench clean
+
+venv: $(STAMP)
+
+$(STAMP): pyproject.toml Makefile
+	$(PYTHON) -m venv $(VENV)
+	$(PIP) install "maturin>=1.5,<2" "numpy>=1.24" "pytest>=7.4" "hypothesis>=6.80" "scipy>=1.11"
+	touch $@
+
+# Release build of the extension (quatkit._core) installed into the venv, editable.
+build: venv
+	$(VENV)/bin/maturin develop --release --quiet
+
+# The core's tests (they print accuracy tables) and the pytest suite.
+test: test-rust test-python
+
+test-rust:
+	cargo test --workspace --exclude quatkit-py
+
+test-python: build
+	$(VPY) -m pytest -q tests
+
+demo: build
+	$(VPY) -m quatkit demo
+
+# Benchmarks: installs the comparison libraries into the venv if missing.
+bench: build
+	$(VPY) -c "import quaternion, quaternionic" 2>/dev/null || $(PIP) install "numpy-quaternion>=2023.0" "quaternionic>=1.0"
+	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(VPY) bench/bench_python.py
+
+clean:
+	rm -rf $(VENV) target
