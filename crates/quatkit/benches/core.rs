@@ -8,7 +8,9 @@
 //! ```
 //!
 //! Each criterion group holds one operation, with one benchmark per library, so criterion
-//! prints them together:
+//! prints them together. Every single operation has two groups: `<op>` times one call on a
+//! fixed input, `<op>_x256` times a loop over 256 distinct inputs (L1-resident, throughput
+//! per element):
 //!
 //! | group              | quatkit                                   | glam                  | nalgebra                                  |
 //! |--------------------|-------------------------------------------|-----------------------|-------------------------------------------|
@@ -26,8 +28,12 @@
 //!   [`Rotation::random`] with a seeded `Pcg64Mcg`, converted (exactly, component by
 //!   component) to each library's types before timing. Before each group the three results
 //!   are checked to agree, so the benchmarks cannot silently compare different conventions.
-//! * Single operations use one fixed input passed through `black_box`, so they measure the
-//!   latency of one call on warm caches with perfectly predicted branches.
+//! * `<op>` passes one fixed input through `black_box` and returns the result to criterion:
+//!   a few-nanosecond call, so it is sensitive to how the compiler moves the value through
+//!   `black_box` (stack spills, store forwarding) — differences of a few ns between libraries
+//!   there can be harness artefacts. `<op>_x256` runs the call over 256 distinct inputs
+//!   into a pre-allocated output, the better measure of the operation's cost; with varied
+//!   inputs, branchy code (Shepperd's method, slerp's flip) also meets real branch prediction.
 //! * The batch groups use `N = 100_000` elements per iteration, with inputs and outputs
 //!   allocated outside the timed closure; throughput is reported per element.
 //!   `quatkit::batch::*` switches to rayon above `batch::PARALLEL_THRESHOLD` (32 Ki
@@ -154,137 +160,173 @@ fn assert_close_m(what: &str, a: Matrix3<f64>, b: Matrix3<f64>) {
 
 // ---------------------------------------------------------------- single operations
 
+/// Distinct inputs per iteration in the `*_x256` groups (a few KiB: stays in L1).
+const K: usize = 256;
+
+/// Benchmarks one call of `f` on a fixed input, passed through `black_box`.
+fn bench_one<I: Copy, O>(g: &mut Group<'_>, id: &str, input: I, f: impl Fn(I) -> O) {
+    g.bench_function(id, |bch| bch.iter(|| f(black_box(input))));
+}
+
+/// Benchmarks `out[i] = f(inputs[i])` over a pool of `K` distinct inputs.
+fn bench_pool<I: Copy, O>(g: &mut Group<'_>, id: &str, inputs: &[I], f: impl Fn(I) -> O) {
+    let mut out: Vec<O> = inputs.iter().map(|&x| f(x)).collect();
+    g.bench_function(id, |bch| {
+        bch.iter(|| {
+            for (o, &x) in black_box(&mut out).iter_mut().zip(black_box(inputs)) {
+                *o = f(x);
+            }
+        })
+    });
+    black_box(&out);
+}
+
+/// The groups `$name` (first input only, [`bench_one`]) and `$name_x256` (all `K` inputs,
+/// [`bench_pool`]) of one operation, from `id: inputs => f` entries: one per library (or
+/// variant), each with that library's copy of the same inputs and the function to time.
+macro_rules! op_groups {
+    ($c:expr, $name:literal, $( $id:literal : $inputs:expr => $f:expr ),+ $(,)?) => {{
+        let mut g = $c.benchmark_group($name);
+        $( bench_one(&mut g, $id, $inputs[0], $f); )+
+        g.finish();
+        let mut g = $c.benchmark_group(concat!($name, "_x256"));
+        g.throughput(Throughput::Elements(K as u64));
+        $( bench_pool(&mut g, $id, &$inputs, $f); )+
+        g.finish();
+    }};
+}
+
 fn compose(c: &mut Criterion) {
-    let rs = random_rotations(&mut rng(), 2);
-    let (a, b) = (rs[0], rs[1]);
-    let (ga, gb) = (to_glam_q(a), to_glam_q(b));
-    let (na_a, na_b) = (to_na_q(a), to_na_q(b));
-
-    let want = (a * b).to_array();
-    assert_close("compose/glam", want, glam_q_array(ga * gb));
-    assert_close("compose/nalgebra", want, na_q_array(&(na_a * na_b)));
-
-    let mut g = c.benchmark_group("compose");
-    g.bench_function("quatkit", |bch| bch.iter(|| black_box(a) * black_box(b)));
-    g.bench_function("glam", |bch| bch.iter(|| black_box(ga) * black_box(gb)));
-    g.bench_function("nalgebra", |bch| bch.iter(|| black_box(na_a) * black_box(na_b)));
-    g.finish();
-    const K: usize = 256;
-    let rs = random_rotations(&mut rng(), 2 * K);
-    let qk: Vec<(Rotation<f64>, Rotation<f64>)> = (0..K).map(|i| (rs[2*i], rs[2*i+1])).collect();
-    let gk: Vec<(DQuat, DQuat)> = qk.iter().map(|&(a, b)| (to_glam_q(a), to_glam_q(b))).collect();
-    let nk: Vec<_> = qk.iter().map(|&(a, b)| (to_na_q(a), to_na_q(b))).collect();
-    let mut oq = vec![Rotation::identity(); K];
-    let mut og = vec![DQuat::IDENTITY; K];
-    let mut on = vec![na::UnitQuaternion::identity(); K];
-    let mut g = c.benchmark_group("compose_pool");
-    g.throughput(Throughput::Elements(K as u64));
-    g.bench_function("quatkit", |bch| bch.iter(|| for (o, &(a, b)) in black_box(&mut oq).iter_mut().zip(black_box(&qk)) { *o = a * b; }));
-    g.bench_function("glam", |bch| bch.iter(|| for (o, &(a, b)) in black_box(&mut og).iter_mut().zip(black_box(&gk)) { *o = a * b; }));
-    g.bench_function("nalgebra", |bch| bch.iter(|| for (o, &(a, b)) in black_box(&mut on).iter_mut().zip(black_box(&nk)) { *o = a * b; }));
-    g.finish();
+    let mut rng = rng();
+    let q: Vec<(Rotation<f64>, Rotation<f64>)> =
+        (0..K).map(|_| (Rotation::random(&mut rng), Rotation::random(&mut rng))).collect();
+    let gq: Vec<(DQuat, DQuat)> = q.iter().map(|&(a, b)| (to_glam_q(a), to_glam_q(b))).collect();
+    let nq: Vec<_> = q.iter().map(|&(a, b)| (to_na_q(a), to_na_q(b))).collect();
+    for i in 0..K {
+        let want = (q[i].0 * q[i].1).to_array();
+        assert_close("compose/glam", want, glam_q_array(gq[i].0 * gq[i].1));
+        assert_close("compose/nalgebra", want, na_q_array(&(nq[i].0 * nq[i].1)));
+    }
+    op_groups!(c, "compose",
+        "quatkit": q => |(a, b): (Rotation<f64>, Rotation<f64>)| a * b,
+        "glam": gq => |(a, b): (DQuat, DQuat)| a * b,
+        "nalgebra": nq => |(a, b): (na::UnitQuaternion<f64>, na::UnitQuaternion<f64>)| a * b,
+    );
 }
 
 fn rotate_vector(c: &mut Criterion) {
     let mut rng = rng();
-    let r = random_rotations(&mut rng, 1)[0];
-    let p = random_vectors(&mut rng, 1)[0];
-    let (gq, gp) = (to_glam_q(r), to_glam_v(p));
-    let (nq, np) = (to_na_q(r), to_na_v(p));
-
-    let want = r.apply(p);
-    assert_close("rotate/glam", want, (gq * gp).to_array());
-    let got = nq * np;
-    assert_close("rotate/nalgebra", want, [got.x, got.y, got.z]);
-
-    let mut g = c.benchmark_group("rotate_vector");
-    g.bench_function("quatkit", |bch| bch.iter(|| black_box(r).apply(black_box(p))));
-    g.bench_function("glam", |bch| bch.iter(|| black_box(gq) * black_box(gp)));
-    g.bench_function("nalgebra", |bch| bch.iter(|| black_box(nq) * black_box(np)));
-    g.finish();
+    let rs = random_rotations(&mut rng, K);
+    let ps = random_vectors(&mut rng, K);
+    let q: Vec<(Rotation<f64>, [f64; 3])> = rs.iter().copied().zip(ps.iter().copied()).collect();
+    let gq: Vec<(DQuat, DVec3)> = q.iter().map(|&(r, p)| (to_glam_q(r), to_glam_v(p))).collect();
+    let nq: Vec<_> = q.iter().map(|&(r, p)| (to_na_q(r), to_na_v(p))).collect();
+    for i in 0..K {
+        let want = q[i].0.apply(q[i].1);
+        assert_close("rotate/glam", want, (gq[i].0 * gq[i].1).to_array());
+        let v = nq[i].0 * nq[i].1;
+        assert_close("rotate/nalgebra", want, [v.x, v.y, v.z]);
+    }
+    op_groups!(c, "rotate_vector",
+        "quatkit": q => |(r, p): (Rotation<f64>, [f64; 3])| r.apply(p),
+        "glam": gq => |(r, p): (DQuat, DVec3)| r * p,
+        "nalgebra": nq => |(r, p): (na::UnitQuaternion<f64>, na::Vector3<f64>)| r * p,
+    );
 }
 
 fn quat_to_mat3(c: &mut Criterion) {
-    let r = random_rotations(&mut rng(), 1)[0];
-    let (gq, nq) = (to_glam_q(r), to_na_q(r));
-
-    let want = r.to_matrix();
-    assert_close_m("to_matrix/glam", want, glam_m_rows(DMat3::from_quat(gq)));
-    assert_close_m("to_matrix/nalgebra", want, na_m_rows(nq.to_rotation_matrix().matrix()));
-
-    let mut g = c.benchmark_group("quat_to_mat3");
-    g.bench_function("quatkit", |bch| bch.iter(|| black_box(r).to_matrix()));
-    g.bench_function("glam", |bch| bch.iter(|| DMat3::from_quat(black_box(gq))));
-    g.bench_function("nalgebra", |bch| bch.iter(|| black_box(nq).to_rotation_matrix()));
-    g.finish();
+    let q = random_rotations(&mut rng(), K);
+    let gq: Vec<DQuat> = q.iter().copied().map(to_glam_q).collect();
+    let nq: Vec<_> = q.iter().copied().map(to_na_q).collect();
+    for i in 0..K {
+        let want = q[i].to_matrix();
+        assert_close_m("to_matrix/glam", want, glam_m_rows(DMat3::from_quat(gq[i])));
+        assert_close_m("to_matrix/nalgebra", want, na_m_rows(nq[i].to_rotation_matrix().matrix()));
+    }
+    op_groups!(c, "quat_to_mat3",
+        "quatkit": q => |r: Rotation<f64>| r.to_matrix(),
+        "glam": gq => DMat3::from_quat,
+        "nalgebra": nq => |r: na::UnitQuaternion<f64>| r.to_rotation_matrix(),
+    );
 }
 
 fn mat3_to_quat(c: &mut Criterion) {
-    let r = random_rotations(&mut rng(), 1)[0];
-    let m = r.to_matrix();
-    let (gm, nm) = (to_glam_m(m), to_na_m(m));
-
-    let want = r.to_array();
-    assert_same_rotation("from_matrix/quatkit", want, Rotation::from_matrix(m).unwrap().to_array());
-    assert_same_rotation("from_matrix_unchecked/quatkit", want, Rotation::from_matrix_unchecked(m).to_array());
-    assert_same_rotation("from_matrix/glam", want, glam_q_array(DQuat::from_mat3(&gm)));
-    assert_same_rotation(
-        "from_matrix/nalgebra",
-        want,
-        na_q_array(&na::UnitQuaternion::from_rotation_matrix(&nm)),
+    let rs = random_rotations(&mut rng(), K);
+    let m: Vec<Matrix3<f64>> = rs.iter().map(|r| r.to_matrix()).collect();
+    let gm: Vec<DMat3> = m.iter().copied().map(to_glam_m).collect();
+    let nm: Vec<na::Rotation3<f64>> = m.iter().copied().map(to_na_m).collect();
+    for i in 0..K {
+        let want = rs[i].to_array();
+        assert_same_rotation("from_matrix/quatkit", want, Rotation::from_matrix(m[i]).unwrap().to_array());
+        assert_same_rotation("from_matrix_unchecked/quatkit", want, Rotation::from_matrix_unchecked(m[i]).to_array());
+        assert_same_rotation("from_matrix/glam", want, glam_q_array(DQuat::from_mat3(&gm[i])));
+        assert_same_rotation(
+            "from_matrix/nalgebra",
+            want,
+            na_q_array(&na::UnitQuaternion::from_rotation_matrix(&nm[i])),
+        );
+    }
+    // The checked conversion (finite, det > 0, ‖mᵀm − I‖_F ≤ tol) is quatkit's default;
+    // glam and nalgebra check nothing, so `quatkit_unchecked` is the like-for-like one.
+    op_groups!(c, "mat3_to_quat",
+        "quatkit_checked": m => |m: Matrix3<f64>| Rotation::from_matrix(m).unwrap(),
+        "quatkit_unchecked": m => Rotation::from_matrix_unchecked,
+        "glam": gm => |m: DMat3| DQuat::from_mat3(&m),
+        "nalgebra": nm => |m: na::Rotation3<f64>| na::UnitQuaternion::from_rotation_matrix(&m),
     );
-
-    let mut g = c.benchmark_group("mat3_to_quat");
-    // The checked conversion (det > 0, ‖mᵀm − I‖ ≤ tol, finiteness) is quatkit's default;
-    // glam and nalgebra do no check, so the unchecked one is the like-for-like comparison.
-    g.bench_function("quatkit_checked", |bch| bch.iter(|| Rotation::from_matrix(black_box(m))));
-    g.bench_function("quatkit_unchecked", |bch| bch.iter(|| Rotation::from_matrix_unchecked(black_box(m))));
-    g.bench_function("glam", |bch| bch.iter(|| DQuat::from_mat3(black_box(&gm))));
-    g.bench_function("nalgebra", |bch| bch.iter(|| na::UnitQuaternion::from_rotation_matrix(black_box(&nm))));
-    g.finish();
 }
 
 fn slerp(c: &mut Criterion) {
     const H: f64 = 0.3;
     const ANGLE: f64 = 2.0;
     let mut rng = rng();
-    let r0 = random_rotations(&mut rng, 1)[0];
-    let axis = random_vectors(&mut rng, 1)[0];
-    let r1 = Rotation::from_axis_angle(axis, ANGLE).unwrap() * r0;
-    assert!((r0.angle_to(r1) - ANGLE).abs() < 1e-12);
-    let (g0, g1) = (to_glam_q(r0), to_glam_q(r1));
-    let (n0, n1) = (to_na_q(r0), to_na_q(r1));
-
-    let want = r0.slerp(r1, H).to_array();
-    assert_same_rotation("slerp/glam", want, glam_q_array(g0.slerp(g1, H)));
-    assert_same_rotation("slerp/nalgebra", want, na_q_array(&n0.slerp(&n1, H)));
-
-    let mut g = c.benchmark_group("slerp");
-    g.bench_function("quatkit", |bch| bch.iter(|| black_box(r0).slerp(black_box(r1), black_box(H))));
-    g.bench_function("glam", |bch| bch.iter(|| black_box(g0).slerp(black_box(g1), black_box(H))));
-    g.bench_function("nalgebra", |bch| bch.iter(|| black_box(n0).slerp(black_box(&n1), black_box(H))));
-    g.finish();
+    let q: Vec<(Rotation<f64>, Rotation<f64>)> = (0..K)
+        .map(|_| {
+            let r0: Rotation<f64> = Rotation::random(&mut rng);
+            let axis = random_vectors(&mut rng, 1)[0];
+            (r0, Rotation::from_axis_angle(axis, ANGLE).unwrap() * r0)
+        })
+        .collect();
+    let gq: Vec<(DQuat, DQuat)> = q.iter().map(|&(a, b)| (to_glam_q(a), to_glam_q(b))).collect();
+    let nq: Vec<_> = q.iter().map(|&(a, b)| (to_na_q(a), to_na_q(b))).collect();
+    for i in 0..K {
+        let (r0, r1) = q[i];
+        assert!((r0.angle_to(r1) - ANGLE).abs() < 1e-12);
+        let want = r0.slerp(r1, H).to_array();
+        assert_same_rotation("slerp/glam", want, glam_q_array(gq[i].0.slerp(gq[i].1, H)));
+        assert_same_rotation("slerp/nalgebra", want, na_q_array(&nq[i].0.slerp(&nq[i].1, H)));
+    }
+    // `h` goes through black_box too, so that no library gets it constant-folded.
+    op_groups!(c, "slerp",
+        "quatkit": q => |(a, b): (Rotation<f64>, Rotation<f64>)| a.slerp(b, black_box(H)),
+        "glam": gq => |(a, b): (DQuat, DQuat)| a.slerp(b, black_box(H)),
+        "nalgebra": nq => |(a, b): (na::UnitQuaternion<f64>, na::UnitQuaternion<f64>)| a.slerp(&b, black_box(H)),
+    );
 }
 
 fn normalize(c: &mut Criterion) {
-    // A non-unit quaternion: a random rotation scaled by 1.7.
-    let q = Quaternion::from_array(random_rotations(&mut rng(), 1)[0].to_array().map(|c| 1.7 * c));
-    let gq = DQuat::from_xyzw(q.x, q.y, q.z, q.w);
-    let nq = na::Quaternion::new(q.w, q.x, q.y, q.z);
-
-    let want = q.normalize().unwrap().to_array();
-    assert_close("normalize_unchecked/quatkit", want, q.normalize_unchecked().to_array());
-    assert_close("normalize/glam", want, glam_q_array(gq.normalize()));
-    assert_close("normalize/nalgebra", want, na_q_array(&nq.normalize()));
-
-    let mut g = c.benchmark_group("normalize");
+    // Non-unit quaternions: random rotations scaled by factors in [0.5, 2).
+    let q: Vec<Quaternion<f64>> = random_rotations(&mut rng(), K)
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| r.quaternion() * (0.5 + 1.5 * i as f64 / K as f64))
+        .collect();
+    let gq: Vec<DQuat> = q.iter().map(|q| DQuat::from_xyzw(q.x, q.y, q.z, q.w)).collect();
+    let nq: Vec<na::Quaternion<f64>> = q.iter().map(|q| na::Quaternion::new(q.w, q.x, q.y, q.z)).collect();
+    for i in 0..K {
+        let want = q[i].normalize().unwrap().to_array();
+        assert_close("normalize_unchecked/quatkit", want, q[i].normalize_unchecked().to_array());
+        assert_close("normalize/glam", want, glam_q_array(gq[i].normalize()));
+        assert_close("normalize/nalgebra", want, na_q_array(&nq[i].normalize()));
+    }
     // `Quaternion::normalize` checks for NaN/∞ and zero and returns a `Result`; glam and
     // nalgebra check nothing, like `normalize_unchecked`.
-    g.bench_function("quatkit_checked", |bch| bch.iter(|| black_box(q).normalize()));
-    g.bench_function("quatkit_unchecked", |bch| bch.iter(|| black_box(q).normalize_unchecked()));
-    g.bench_function("glam", |bch| bch.iter(|| black_box(gq).normalize()));
-    g.bench_function("nalgebra", |bch| bch.iter(|| black_box(nq).normalize()));
-    g.finish();
+    op_groups!(c, "normalize",
+        "quatkit_checked": q => |q: Quaternion<f64>| q.normalize().unwrap(),
+        "quatkit_unchecked": q => Quaternion::normalize_unchecked,
+        "glam": gq => DQuat::normalize,
+        "nalgebra": nq => |q: na::Quaternion<f64>| q.normalize(),
+    );
 }
 
 // ---------------------------------------------------------------- batches

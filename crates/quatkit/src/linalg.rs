@@ -21,6 +21,9 @@ pub(crate) fn top_eigenvector(
     crate::error::check_finite(what, &flat)?;
     let m = Matrix4::from_row_slice(&flat);
     let scale = m.abs().max().max(f64::MIN_POSITIVE);
+    // nalgebra 0.35's solver returns inf/NaN when entries near 1e-130 underflow inside it;
+    // entries below 1e-40·‖K‖ move the eigenvector by far less than rounding, so drop them.
+    let m = m.map(|x| if x.abs() < 1e-40 * scale { 0.0 } else { x });
     let eig = SymmetricEigen::try_new(m, f64::EPSILON * 0.5, 1000).ok_or(Error::InvalidArgument {
         what: "symmetric eigenproblem",
         message: "the eigen-solver did not converge".into(),
@@ -31,7 +34,25 @@ pub(crate) fn top_eigenvector(
     if top - second <= 64.0 * f64::EPSILON * scale {
         return Err(Error::NotUnique { what, hint, top, second });
     }
-    let v = eig.eigenvectors.column(order[0]);
+    let v = eig.eigenvectors.column(order[0]).into_owned();
+    if !(top.is_finite() && second.is_finite() && v.iter().all(|c| c.is_finite())) {
+        return Err(Error::InvalidArgument { what, message: "the eigen-solver failed on this input".into() });
+    }
+    // Two steps of inverse iteration polish the eigenvector from the solver's ~ε‖K‖/(λ1 − λ2)
+    // to rounding level. The shift sits 1e-9‖K‖ above λ1: every other component shrinks by
+    // 1e-9‖K‖/(λ1 − λ2) per step, and K − μI stays far enough from singular to solve.
+    let lu = (m - Matrix4::identity() * (top + 1e-9 * scale)).lu();
+    let mut v = v;
+    for _ in 0..2 {
+        match lu.solve(&v).filter(|x| x.iter().all(|c| c.is_finite()) && x.amax() > 0.0) {
+            Some(x) => {
+                let x = x / x.amax();
+                let x = x / x.norm();
+                v = if x.dot(&v) < 0.0 { -x } else { x };
+            }
+            None => break,
+        }
+    }
     Ok(([v[0], v[1], v[2], v[3]], top, second))
 }
 

@@ -121,7 +121,7 @@ impl<T: Real> Rotation<T> {
     /// assert!((r.angle() - 1e-3).abs() < 1e-9);
     /// ```
     pub fn from_matrix_orthogonalized(m: Matrix3<T>) -> Result<Self, Error> {
-        check_finite("from_matrix_orthogonalized", &m.iter().flatten().copied().collect::<Vec<_>>())?;
+        check_finite("from_matrix_orthogonalized", m.as_flattened())?;
         let k = davenport_matrix(m.map(|row| row.map(<T as Real>::as_f64)));
         let (v, _, _) = top_eigenvector(k, "from_matrix_orthogonalized", "the matrix is too far from any rotation")?;
         let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
@@ -149,7 +149,7 @@ pub fn orthogonality_error<T: Real>(m: Matrix3<T>) -> T {
 
 /// `Ok` when `m` is finite with `det m > 0` and `‖mᵀm − I‖_F ≤ tolerance`.
 fn check_matrix<T: Real>(m: Matrix3<T>, tolerance: T) -> Result<(), Error> {
-    check_finite("from_matrix", &m.iter().flatten().copied().collect::<Vec<_>>())?;
+    check_finite("from_matrix", m.as_flattened())?;
     let det = determinant(m);
     let err = orthogonality_error(m);
     if det > T::zero() && err <= tolerance {

@@ -4,7 +4,7 @@
 //! `q` and `−q` give the two "shadow" sets `p` and `−p/|p|²`; quatkit returns the one with
 //! `|p| ≤ 1` (from the canonical `s ≥ 0`), so `|p| = 1` exactly at θ = π.
 //! Back: `q = [1 − |p|², 2p] / (1 + |p|²)`, evaluated on the `|p| ≤ 1` shadow of the input
-//! so that large `|p|` neither overflows nor cancels.
+//! so that large `|p|` does not overflow.
 
 use crate::error::{check_finite, Error};
 use crate::quaternion::Quaternion;
@@ -44,9 +44,9 @@ impl<T: Real> Rotation<T> {
         let n = vec3::norm(p);
         // Use the shadow set −p/|p|² when |p| > 1: same rotation, no overflow in |p|².
         let p = if n > T::one() { vec3::scale(p, -T::one() / n / n) } else { p };
-        let n2 = vec3::dot(p, p);
-        let d = T::one() + n2;
-        let q = Quaternion::from_parts((T::one() - n2) / d, vec3::scale(p, T::lit(2.0) / d));
-        Ok(Rotation::from_nearly_unit(q, q.norm()))
+        // [1 − |p|², 2p] has norm 1 + |p|²; dividing by its computed norm instead keeps the
+        // vector part's direction exact to one rounding.
+        let q = Quaternion::from_parts(T::one() - vec3::dot(p, p), vec3::scale(p, T::lit(2.0)));
+        Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()))
     }
 }
