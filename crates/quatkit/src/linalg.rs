@@ -17,9 +17,9 @@ pub(crate) fn top_eigenvector(
     what: &'static str,
     hint: &'static str,
 ) -> Result<([f64; 4], f64, f64), Error> {
-    let flat: Vec<f64> = k.iter().flatten().copied().collect();
-    crate::error::check_finite(what, &flat)?;
-    let m = Matrix4::from_row_slice(&flat);
+    let flat = k.as_flattened();
+    crate::error::check_finite(what, flat)?;
+    let m = Matrix4::from_row_slice(flat);
     let scale = m.abs().max().max(f64::MIN_POSITIVE);
     // nalgebra 0.35's solver returns inf/NaN when entries near 1e-130 underflow inside it;
     // entries below 1e-40·‖K‖ move the eigenvector by far less than rounding, so drop them.
