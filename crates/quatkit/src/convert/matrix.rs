@@ -100,7 +100,14 @@ impl<T: Real> Rotation<T> {
         let q = Quaternion::from_array(v);
         let n = q.norm();
         let q = if n > T::zero() && n.is_finite() { q / n } else { Quaternion::identity() };
-        Rotation::from_quaternion_unchecked(q).canonical()
+        // Canonical sign: only a half turn (w = 0) needs the full tie-break rule.
+        if q.w > T::zero() {
+            Rotation::from_quaternion_unchecked(q)
+        } else if q.w < T::zero() {
+            Rotation::from_quaternion_unchecked(-q)
+        } else {
+            Rotation::from_quaternion_unchecked(q).canonical()
+        }
     }
 
     /// The rotation nearest to `m` in the Frobenius norm, for any 3×3 matrix (noisy,
