@@ -466,10 +466,19 @@ pub fn check_finite<T: Real>(data: &[T], k: usize, shape: &[usize], what: &str) 
 
 /// A quatkit error as a Python `ValueError`, with the batch index as a multi-index of `shape`.
 pub fn err(context: &str, shape: &[usize], e: Error) -> PyErr {
+    // the core names the function too ("inverse: ..."): say it once
+    let short = context.rsplit(['.', ' ']).next().unwrap_or(context);
+    let body = |e: &Error| {
+        let m = e.to_string();
+        match m.strip_prefix(short).and_then(|r| r.strip_prefix(": ")) {
+            Some(rest) => rest.to_string(),
+            None => m,
+        }
+    };
     let msg = match &e {
-        Error::AtIndex { source, .. } if shape.is_empty() => source.to_string(),
-        Error::AtIndex { index, source } => format!("element {}: {}", fmt_index(*index, shape), source),
-        e => e.to_string(),
+        Error::AtIndex { source, .. } if shape.is_empty() => body(source),
+        Error::AtIndex { index, source } => format!("element {}: {}", fmt_index(*index, shape), body(source)),
+        e => body(e),
     };
     let msg = msg.replace("ask for orthogonalization", "pass orthogonalize=True");
     PyValueError::new_err(format!("{context}: {msg}"))
