@@ -3,8 +3,8 @@
 //!
 //! `q` and `−q` give the two "shadow" sets `p` and `−p/|p|²`; quatkit returns the one with
 //! `|p| ≤ 1` (from the canonical `s ≥ 0`), so `|p| = 1` exactly at θ = π.
-//! Back: `q = [1 − |p|², 2p] / (1 + |p|²)`, evaluated on the `|p| ≤ 1` shadow of the input
-//! so that large `|p|` does not overflow.
+//! Back: `q = [1 − |p|², 2p] / (1 + |p|²)`, normalised by its computed norm (which keeps the
+//! vector part's direction to one rounding), on the shadow set only where `|p|²` would overflow.
 
 use crate::error::{check_finite, Error};
 use crate::quaternion::Quaternion;
@@ -42,8 +42,8 @@ impl<T: Real> Rotation<T> {
     pub fn from_mrp(p: [T; 3]) -> Result<Self, Error> {
         check_finite("from_mrp", &p)?;
         let n = vec3::norm(p);
-        // Use the shadow set −p/|p|² when |p| > 1: same rotation, no overflow in |p|².
-        let p = if n > T::one() { vec3::scale(p, -T::one() / n / n) } else { p };
+        // Beyond √(max)/4, |p|² would overflow: use the shadow set −p/|p|², the same rotation.
+        let p = if n > T::max_value().sqrt() * T::lit(0.25) { vec3::scale(p, -T::one() / n / n) } else { p };
         // [1 − |p|², 2p] has norm 1 + |p|²; dividing by its computed norm instead keeps the
         // vector part's direction exact to one rounding.
         let q = Quaternion::from_parts(T::one() - vec3::dot(p, p), vec3::scale(p, T::lit(2.0)));

@@ -68,8 +68,8 @@ impl<T: Real> Rotation<T> {
         let c = accurate_cross(a, b);
         let d = vec3::dot(a, b);
         let ab = vec3::norm(a) * vec3::norm(b);
-        let c2 = vec3::dot(c, c);
-        if c2 == T::zero() && d < T::zero() {
+        let nc = vec3::norm(c); // |c|² itself can underflow (|c| = 1e-300)
+        if nc == T::zero() && d < T::zero() {
             // exactly antiparallel: a half turn about an axis perpendicular to a
             let mut e = [T::zero(); 3];
             let least = (0..3).fold(0, |best, i| if a[i].abs() < a[best].abs() { i } else { best });
@@ -78,7 +78,7 @@ impl<T: Real> Rotation<T> {
             let n = vec3::norm(axis);
             return Ok(Rotation::from_quaternion_unchecked(Quaternion::from_parts(T::zero(), vec3::scale(axis, T::one() / n))));
         }
-        let w = if d >= T::zero() { ab + d } else { c2 / (ab - d) };
+        let w = if d >= T::zero() { ab + d } else { nc * (nc / (ab - d)) };
         let q = Quaternion::from_parts(w, c);
         Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()))
     }
