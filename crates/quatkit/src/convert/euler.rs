@@ -253,7 +253,9 @@ impl<T: Real> Rotation<T> {
             }
         };
         if !proper {
-            beta = beta - T::FRAC_PI_2();
+            // π/2 subtracted in two parts, so its rounding (6e-17) does not land in β
+            let half_pi_lo = T::lit(6.123233995736766e-17 - (T::FRAC_PI_2().as_f64() - core::f64::consts::FRAC_PI_2));
+            beta = (beta - T::FRAC_PI_2()) - half_pi_lo;
             third = third * eps;
         }
         first = wrap(first);
