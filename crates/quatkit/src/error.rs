@@ -81,6 +81,59 @@ pub enum Error {
         /// What was wrong.
         message: String,
     },
+    /// Key or sample times that are not strictly increasing (unsorted or repeated).
+    #[error(
+        "{what}: times must be strictly increasing, but times[{index}] = {value} does not \
+         come after times[{previous_index}] = {previous}"
+    )]
+    TimesNotIncreasing {
+        /// What was being built.
+        what: &'static str,
+        /// The position of the first time that is not after the one before it.
+        index: usize,
+        /// `index − 1`.
+        previous_index: usize,
+        /// `times[index]`.
+        value: f64,
+        /// `times[index − 1]`.
+        previous: f64,
+    },
+    /// Fewer keys, samples or times than the function needs.
+    #[error("{what}: needs at least {needed} {items}, got {found}")]
+    TooFew {
+        /// What was being built.
+        what: &'static str,
+        /// What is counted ("keyframes", "samples", "times").
+        items: &'static str,
+        /// The minimum.
+        needed: usize,
+        /// How many there are.
+        found: usize,
+    },
+    /// An evaluation time outside the interval an interpolator is defined on.
+    #[error("{what}: time {t} is outside the keyframe range [{start}, {end}] (no extrapolation)")]
+    TimeOutOfRange {
+        /// What was being evaluated.
+        what: &'static str,
+        /// The offending time.
+        t: f64,
+        /// The first key time (or the start of the segment asked for).
+        start: f64,
+        /// The last key time (or the end of the segment asked for).
+        end: f64,
+    },
+    /// An iterative solve that did not converge.
+    #[error("{what}: did not converge in {iterations} iterations (last relative update {residual:.3e}); {hint}")]
+    NotConverged {
+        /// What was being computed.
+        what: &'static str,
+        /// How many iterations were made.
+        iterations: usize,
+        /// The size of the last update, relative to the solution.
+        residual: f64,
+        /// Why this may happen and what to do.
+        hint: &'static str,
+    },
     /// An error at one element of a batch; the batch's output is unspecified.
     #[error("element {index}: {source}")]
     AtIndex {

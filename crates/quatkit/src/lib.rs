@@ -19,6 +19,8 @@
 //! | [`metric`] | chordal distance and geodesic angle |
 //! | [`random`] | Haar-uniform random rotations |
 //! | [`interp`] | Lerp, Nlerp, Slerp |
+//! | [`so3`] | hat/vee, the left and right Jacobians of `Exp` and their inverses |
+//! | [`trajectory`] | keyframe Slerp, Squad and C² rotation splines; angular velocity from samples; integration of angular velocity |
 //! | [`batch`] | the same over slices, in parallel for large inputs |
 //!
 //! ```
@@ -44,6 +46,8 @@ pub mod quaternion;
 pub mod random;
 pub mod real;
 pub mod rotation;
+pub mod so3;
+pub mod trajectory;
 
 pub use convert::matrix::Matrix3;
 pub use error::Error;

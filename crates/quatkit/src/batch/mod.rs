@@ -20,7 +20,7 @@
 //! ```
 
 pub mod algebra;
-mod kernel;
+pub(crate) mod kernel;
 mod representations;
 
 pub use kernel::PARALLEL_THRESHOLD;
