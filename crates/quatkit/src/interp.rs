@@ -19,7 +19,9 @@ use crate::Rotation;
 
 impl<T: Real> Rotation<T> {
     /// The lecture's Lerp: `f(q0, q1, h)/‖f‖` with `f = q0(1 − h) + q1 h`, exactly as the
-    /// stored quaternions are (no shortest-path flip).
+    /// stored quaternions are (no shortest-path flip). For nearly opposite quaternions
+    /// (`q1 ≈ −q0`, the same rotation) `f` nearly vanishes around `h = 1/2` and the result
+    /// swings through a long detour: that is the lecture's Lerp, use `nlerp`/`slerp` instead.
     ///
     /// # Errors
     /// [`Error::ZeroQuaternion`] where `f = 0`: `q1 = −q0` at `h = 1/2`. Use
@@ -56,10 +58,15 @@ impl<T: Real> Rotation<T> {
         // Ω: the angle between q0 and q1 as 4-vectors, half the rotation angle between them.
         let omega = T::lit(2.0) * (q0 - q1).norm().atan2((q0 + q1).norm());
         let g = T::one() - h;
-        // sin(gΩ)/sin Ω = g·sinc(gΩ)/sinc(Ω), exact as Ω → 0.
-        let s = omega.sinc();
-        let w0 = g * (g * omega).sinc() / s;
-        let w1 = h * (h * omega).sinc() / s;
+        let (w0, w1) = if omega > T::lit(0.01) {
+            // divisions, not a reciprocal: w0 is exactly 1 at h = 0
+            let s = omega.sin();
+            ((g * omega).sin() / s, (h * omega).sin() / s)
+        } else {
+            // sin(gΩ)/sin Ω = g·sinc(gΩ)/sinc(Ω), exact as Ω → 0.
+            let s = omega.sinc();
+            (g * (g * omega).sinc() / s, h * (h * omega).sinc() / s)
+        };
         Rotation::from_quaternion_unchecked(q0 * w0 + q1 * w1)
     }
 

@@ -155,7 +155,7 @@ pub fn from_axis_angle<T: Real>(axis: &[[T; 3]], angle: &[T], out: &mut [[T; 4]]
 /// [`Error::LengthMismatch`].
 pub fn to_axis_angle<T: Real>(q: &[[T; 4]], axes: &mut [[T; 3]], angles: &mut [T]) -> Result<(), Error> {
     map1(("q", q), axes, |q| rot(q).to_axis_angle().0)?;
-    map1(("q", q), angles, |q| rot(q).to_axis_angle().1)
+    map1(("q", q), angles, |q| rot(q).angle()) // the same angle, without the axis
 }
 
 /// `out[i]` = the rotation angle of `q[i]` in `[0, π]` ([`Rotation::angle`]).
