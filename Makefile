@@ -22,11 +22,12 @@ $(STAMP): pyproject.toml Makefile
 build: venv
 	$(VENV)/bin/maturin develop --release --quiet
 
-# The core's tests (they print accuracy tables) and the pytest suite.
+# The core's tests and the pytest suite. --show-output prints the worst errors the accuracy
+# tests measured ([accuracy] lines), the drift and the KS statistics.
 test: test-rust test-python
 
 test-rust:
-	cargo test --workspace --exclude quatkit-py
+	cargo test --workspace --exclude quatkit-py -- --show-output
 
 test-python: build
 	$(VPY) -m pytest -q tests
