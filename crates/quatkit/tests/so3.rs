@@ -10,6 +10,12 @@ use rand::{RngExt, SeedableRng};
 
 const EPS: f64 = f64::EPSILON;
 
+/// A reference case: `φ` and, for `J_l, J_r, J_l⁻¹, J_r⁻¹`, the entries and the entries'
+/// term magnitudes `|δᵢⱼ| + |s Φᵢⱼ| + |t Φ²ᵢⱼ|` (row-major).
+type Case = ([f64; 3], [([f64; 9], [f64; 9]); 4]);
+type Batch = fn(&[[f64; 3]], &mut [Matrix3<f64>]) -> Result<(), quatkit::Error>;
+type Scalar = fn([f64; 3]) -> Matrix3<f64>;
+
 fn flat(m: Matrix3<f64>) -> [f64; 9] {
     core::array::from_fn(|k| m[k / 3][k % 3])
 }
@@ -122,6 +128,7 @@ fn identities() {
 }
 
 #[test]
+#[allow(clippy::needless_range_loop)] // column j of each matrix
 fn jacobians_against_finite_differences() {
     // Central differences of Exp/Log with step h: truncation O(h²), rounding O(ε/h).
     let h = 1e-5;
@@ -204,8 +211,7 @@ fn hat_vee_and_batches() {
 
     let phis = cases();
     let mut out = vec![[[0.0; 3]; 3]; phis.len()];
-    type Batch = fn(&[[f64; 3]], &mut [Matrix3<f64>]) -> Result<(), quatkit::Error>;
-    let pairs: [(Batch, fn([f64; 3]) -> Matrix3<f64>); 4] = [
+    let pairs: [(Batch, Scalar); 4] = [
         (so3::batch::left_jacobian, so3::left_jacobian),
         (so3::batch::right_jacobian, so3::right_jacobian),
         (so3::batch::left_jacobian_inv, so3::left_jacobian_inv),
@@ -244,9 +250,9 @@ fn single_precision() {
     worst.check(4.0);
 }
 
-/// `(φ, [J_l, J_r, J_l⁻¹, J_r⁻¹] as (entries, magnitudes))`, row-major; see the generator below.
+/// The reference cases (see [`Case`]); written by the generator below.
 #[rustfmt::skip]
-const REFERENCE: [([f64; 3], [([f64; 9], [f64; 9]); 4]); 34] = [
+static REFERENCE: [Case; 34] = [
     ([2.857142857142857e-301, -4.285714285714286e-301, 8.571428571428572e-301], [
         ([1.0, -4.285714285714286e-301, -2.142857142857143e-301, 4.285714285714286e-301, 1.0, -1.4285714285714285e-301, 2.142857142857143e-301, 1.4285714285714285e-301, 1.0], [1.0, 4.285714285714286e-301, 2.142857142857143e-301, 4.285714285714286e-301, 1.0, 1.4285714285714285e-301, 2.142857142857143e-301, 1.4285714285714285e-301, 1.0]),
         ([1.0, 4.285714285714286e-301, 2.142857142857143e-301, -4.285714285714286e-301, 1.0, 1.4285714285714285e-301, -2.142857142857143e-301, -1.4285714285714285e-301, 1.0], [1.0, 4.285714285714286e-301, 2.142857142857143e-301, 4.285714285714286e-301, 1.0, 1.4285714285714285e-301, 2.142857142857143e-301, 1.4285714285714285e-301, 1.0]),

@@ -85,8 +85,10 @@ const MAX_ITERATIONS: usize = 50;
 #[derive(Clone, Debug)]
 pub struct RotationSpline<T> {
     frames: Keyframes<T>,
-    /// `[c₁, c₂, c₃]` of `θᵢ(s)` per segment.
-    coefficients: Vec<[[T; 3]; 3]>,
+    /// Per segment, `θᵢ` about both ends: `[c₁, c₂, c₃]` with `θ = s(c₁ + s(c₂ + s c₃))` and
+    /// `[d₁, d₂, d₃]` with `θ = Δ + r(d₁ + r(d₂ + r d₃))`, `r = s − h` (used for `s > h/2`, so
+    /// that the curve reaches `Δ` with rounding relative to `‖Δ‖`), and `Δ`.
+    coefficients: Vec<[[T; 3]; 7]>,
     /// `ωₖ` at the knots.
     rates: Vec<[T; 3]>,
     iterations: usize,
@@ -253,7 +255,8 @@ impl<T: Real> RotationSpline<T> {
                 let slope = delta[i].map(|x| x / hi);
                 let c2 = core::array::from_fn(|k| (T::lit(3.0) * slope[k] - two * w[i][k] - u1[k]) / hi);
                 let c3 = core::array::from_fn(|k| (w[i][k] + u1[k] - two * slope[k]) / (hi * hi));
-                [w[i], c2, c3]
+                let d2 = core::array::from_fn(|k| (w[i][k] + two * u1[k] - T::lit(3.0) * slope[k]) / hi);
+                [w[i], c2, c3, u1, d2, c3, delta[i]]
             })
             .collect();
         Ok(RotationSpline { frames, coefficients, rates: w, iterations })
@@ -326,8 +329,12 @@ impl<T: Real> sealed::Segments<T> for RotationSpline<T> {
     }
 
     fn eval(&self, i: usize, s: T, order: Order) -> Motion<T> {
-        let [c1, c2, c3] = self.coefficients[i];
-        let theta: [T; 3] = core::array::from_fn(|k| s * (c1[k] + s * (c2[k] + s * c3[k])));
+        let [c1, c2, c3, d1, d2, d3, delta] = self.coefficients[i];
+        let h = self.frames.step(i);
+        // θ, θ̇, θ̈ as polynomials about the nearer end of the segment.
+        let (r, [c1, c2, c3], base) = if s + s > h { (s - h, [d1, d2, d3], delta) } else { (s, [c1, c2, c3], [T::zero(); 3]) };
+        let s = r;
+        let theta: [T; 3] = core::array::from_fn(|k| base[k] + s * (c1[k] + s * (c2[k] + s * c3[k])));
         let mut m = Motion {
             rotation: Rotation::from_rotvec_unchecked(theta) * self.frames.keys()[i],
             angular_velocity: [T::zero(); 3],

@@ -22,10 +22,16 @@ use crate::Rotation;
 /// `Vᵢ = (hᵢ₋₁ φᵢ/hᵢ + hᵢ φᵢ₋₁/hᵢ₋₁)/(hᵢ₋₁ + hᵢ)`, and `V₀ = φ₀/h₀`, `Vₙ = φₙ₋₁/hₙ₋₁` at the ends,
 ///
 /// and the control points `aᵢ = qᵢ Exp((hᵢVᵢ − φᵢ)/2)` (leaving key `i`) and
-/// `bᵢ₊₁ = qᵢ₊₁ Exp((φᵢ − hᵢVᵢ₊₁)/2)` (arriving at key `i + 1`), so that `q̇ = q V/…` is the same
+/// `bᵢ₊₁ = qᵢ₊₁ Exp((φᵢ − hᵢVᵢ₊₁)/2)` (arriving at key `i + 1`), so that the body rate is `Vᵢ`
 /// on both sides of every knot: the angular velocity is continuous (C¹), equal to
 /// `R(qᵢ) Vᵢ` at key `i`. For evenly spaced keys `aᵢ = bᵢ = sᵢ`, Shoemake's squad exactly;
 /// at the ends `a₀ = q₀`, `bₙ = qₙ`, Shoemake's choice. With **two keys** Squad is Slerp.
+///
+/// Squad's construction needs its control points within π of their keys. With large
+/// rotations between very unevenly spaced keys the parabola's tangent would put them further
+/// (a fast short segment next to a long one); the tangent is then moved, along the line
+/// between the two neighbouring rates `φᵢ₋₁/hᵢ₋₁` and `φᵢ/hᵢ`, towards the slower one just
+/// enough (it is continuous in the keys, and still one tangent per key, so C¹ holds).
 ///
 /// The outer Slerps are on the shortest path; the inner one, between the moving points,
 /// follows `Log` of their ratio as it is (no sign flip), as in Shoemake's `slerp` without
@@ -59,7 +65,7 @@ struct SquadSegment<T> {
     phi: [T; 3],
     /// `aᵢ`, the control point leaving key `i`.
     a: Rotation<T>,
-    /// `ψᵢ = Log(aᵢ* bᵢ₊₁)` (shortest path).
+    /// `ψᵢ = Log(aᵢ* bᵢ₊₁)` of the quaternions as they are (so `aᵢ Exp(ψᵢ) = +bᵢ₊₁`).
     psi: [T; 3],
 }
 
@@ -89,9 +95,18 @@ impl<T: Real> Squad<T> {
             } else if i == n {
                 phi[n - 1].map(|x| x / h[n - 1])
             } else {
+                // V = (1 − μ) c_l + μ c_r between the neighbouring segment rates, μ = h_l/(h_l + h_r)
+                // (the parabola), moved towards the slower side if needed so that the control
+                // points stay within π of the key: |out| = h_r (1 − μ) d/2 ≤ π, |in| = h_l μ d/2 ≤ π.
                 let (hl, hr) = (h[i - 1], h[i]);
-                let (wl, wr) = (hr / (hl + hr), hl / (hl + hr));
-                core::array::from_fn(|k| wr * (phi[i][k] / hr) + wl * (phi[i - 1][k] / hl))
+                let (cl, cr) = (phi[i - 1].map(|x| x / hl), phi[i].map(|x| x / hr));
+                let d = vec3::norm(core::array::from_fn(|k| cr[k] - cl[k]));
+                let mut mu = hl / (hl + hr);
+                if d > T::zero() {
+                    let two_pi = T::lit(2.0) * T::PI();
+                    mu = mu.max(T::one() - two_pi / (hr * d)).min(two_pi / (hl * d));
+                }
+                core::array::from_fn(|k| (T::one() - mu) * cl[k] + mu * cr[k])
             }
         };
         let half = T::lit(0.5);
@@ -102,7 +117,8 @@ impl<T: Real> Squad<T> {
                 let inn: [T; 3] = core::array::from_fn(|k| (phi[i][k] - h[i] * v1[k]) * half);
                 let a = keys[i] * Rotation::from_rotvec_unchecked(out);
                 let b = keys[i + 1] * Rotation::from_rotvec_unchecked(inn);
-                SquadSegment { phi: phi[i], a, psi: (a.inverse() * b).to_rotvec() }
+                // ψ as is (no canonical sign): B(1) must be +bᵢ₊₁ for the tangent at key i + 1.
+                SquadSegment { phi: phi[i], a, psi: log_unit((a.inverse() * b).quaternion()) }
             })
             .collect();
         Ok(Squad { frames, segments })
@@ -164,3 +180,4 @@ impl<T: Real> sealed::Segments<T> for Squad<T> {
 }
 
 impl<T: Real> Interpolator<T> for Squad<T> {}
+
