@@ -117,22 +117,20 @@ pub enum Error {
         what: &'static str,
         /// The offending time.
         t: f64,
-        /// The first key time (or the start of the segment asked for).
+        /// The first key time.
         start: f64,
-        /// The last key time (or the end of the segment asked for).
+        /// The last key time.
         end: f64,
     },
     /// An iterative solve that did not converge.
-    #[error("{what}: did not converge in {iterations} iterations (last relative update {residual:.3e}); {hint}")]
+    #[error("{what}: did not converge ({iterations} iterations): {hint}")]
     NotConverged {
         /// What was being computed.
         what: &'static str,
         /// How many iterations were made.
         iterations: usize,
-        /// The size of the last update, relative to the solution.
-        residual: f64,
-        /// Why this may happen and what to do.
-        hint: &'static str,
+        /// How far it got, why this may happen and what to do.
+        hint: String,
     },
     /// An error at one element of a batch; the batch's output is unspecified.
     #[error("element {index}: {source}")]

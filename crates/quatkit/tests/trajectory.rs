@@ -220,6 +220,42 @@ fn spline_is_c2_at_every_knot() {
     assert!(*iterations.keys().max().unwrap() <= 12);
 }
 
+#[test]
+#[allow(clippy::needless_range_loop)] // knot k joins segments k − 1 and k
+fn spline_on_hard_keyframes() {
+    // Keys up to π apart, steps up to 1000:1, end rates up to 10× the keys' own: plain Newton
+    // fails on some of these and the continuation takes over; every spline must still be C².
+    let mut rng = Pcg64Mcg::seed_from_u64(40);
+    let mut c2 = Worst::new("RotationSpline, hard keys: jump in ω̇ at knots", "rel");
+    let (mut most, mut total, mut count) = (0, 0, 0);
+    for trial in 0..400 {
+        let n = rng.random_range(3..25);
+        let ratio: f64 = [10.0, 100.0, 1000.0][trial % 3];
+        let mut times = vec![0.0];
+        let mut keys = vec![Rotation::random(&mut rng)];
+        for _ in 1..n {
+            times.push(times.last().unwrap() + rng.random_range(1.0..ratio));
+            let angle = [3.0, std::f64::consts::PI, 1.0][rng.random_range(0..3)] * rng.random_range(0.5..1.0);
+            keys.push(exp(scale(random_unit(&mut rng), angle)) * *keys.last().unwrap());
+        }
+        let typical = 3.0 / ratio.sqrt();
+        let start = if trial % 2 == 0 { Boundary::Natural } else { Boundary::AngularVelocity(scale(random_unit(&mut rng), 10.0 * typical)) };
+        let spline = RotationSpline::new(&times, &keys, start, Boundary::Natural).unwrap_or_else(|e| panic!("trial {trial}: {e}"));
+        most = most.max(spline.iterations());
+        total += spline.iterations();
+        count += 1;
+        let scale_a = (0..n).map(|k| norm(spline.angular_acceleration(times[k]).unwrap())).fold(0.0, f64::max);
+        for k in 1..n - 1 {
+            let l = spline.motion_on_segment(k - 1, times[k], Order::AngularAcceleration).unwrap().angular_acceleration;
+            let r = spline.motion_on_segment(k, times[k], Order::AngularAcceleration).unwrap().angular_acceleration;
+            let size = norm(l).max(norm(r)).max(1e-3 * scale_a).max(1e-300);
+            c2.see(norm(sub(l, r)) / size, || format!("trial {trial}, {n} keys, knot {k}"));
+        }
+    }
+    println!("[accuracy] RotationSpline, hard keys: Newton iterations mean {:.1}, max {most}", total as f64 / count as f64);
+    c2.check(1e-6);
+}
+
 /// `Log(q(t + h) q(t − h)*)/(2h)` and `(ω(t + h) − ω(t − h))/(2h)` against the analytic
 /// rates, at points inside segments.
 #[test]
@@ -423,7 +459,7 @@ fn bad_keyframes_and_times_are_clear_errors() {
     assert_eq!(err.to_string(), "RotationSpline: time -0.5 is outside the keyframe range [0, 2] (no extrapolation)");
     assert!(matches!(s.angular_velocity(f64::NAN), Err(Error::NonFinite { .. })));
     assert!(s.motion_on_segment(2, 1.5, Order::Rotation).unwrap_err().to_string().contains("segment 2 does not exist"));
-    assert!(s.motion_on_segment(0, 1.5, Order::Rotation).unwrap_err().to_string().contains("[0, 1]"));
+    assert!(s.motion_on_segment(0, 1.5, Order::Rotation).unwrap_err().to_string().contains("time 1.5 is outside segment 0, [0, 1]"));
     assert!(Order::try_from(-1).unwrap_err().to_string().contains("expected 0 (rotations), 1"));
     assert!("inertial".parse::<Frame>().is_err());
 

@@ -130,7 +130,10 @@ impl<T: Real> Keyframes<T> {
         check_finite(what, &[t])?;
         let (start, end) = (self.times[segment], self.times[segment + 1]);
         if t < start || t > end {
-            return Err(Error::TimeOutOfRange { what, t: t.as_f64(), start: start.as_f64(), end: end.as_f64() });
+            return Err(Error::InvalidArgument {
+                what,
+                message: format!("time {t} is outside segment {segment}, [{start}, {end}]"),
+            });
         }
         Ok(t - start)
     }

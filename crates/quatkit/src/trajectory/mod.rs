@@ -20,8 +20,9 @@
 //! * **Shortest path.** Consecutive keys are put on the same side of the quaternion sphere
 //!   (`qᵢ·qᵢ₊₁ ≥ 0`, flipping signs from the first key on), so the interpolators turn the short
 //!   way — by at most π — between neighbouring keys, and a key given as `−q` instead of `q` makes
-//!   the same curve. The rotations returned follow that continuous sign choice: they start with
-//!   the sign of the first key.
+//!   the same curve (except between neighbours exactly π apart, where both ways round are
+//!   equally short and the signs given decide). The rotations returned follow that continuous
+//!   sign choice: they start with the sign of the first key.
 //! * **Keys are reproduced exactly**: at `t = tᵢ` the rotation is the (sign-aligned) key.
 //! * At a knot, the angular velocity and acceleration are those of the segment that starts
 //!   there (of the last segment at `tₙ`): for [`Slerp`], whose rates jump at the knots, that
@@ -241,8 +242,8 @@ pub trait Interpolator<T: Real>: sealed::Segments<T> + Sync {
     /// limits (segment `i − 1` at `tᵢ` is the limit from the left).
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] if there is no segment `i`; [`Error::NonFinite`];
-    /// [`Error::TimeOutOfRange`] if `t` is outside `[tᵢ, tᵢ₊₁]`.
+    /// [`Error::InvalidArgument`] if there is no segment `i` or `t` is outside `[tᵢ, tᵢ₊₁]`;
+    /// [`Error::NonFinite`].
     ///
     /// ```
     /// use quatkit::{trajectory::{Interpolator, Order, Slerp}, Rotation};

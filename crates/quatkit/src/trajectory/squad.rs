@@ -33,9 +33,11 @@ use crate::Rotation;
 /// between the two neighbouring rates `φᵢ₋₁/hᵢ₋₁` and `φᵢ/hᵢ`, towards the slower one just
 /// enough (it is continuous in the keys, and still one tangent per key, so C¹ holds).
 ///
-/// The outer Slerps are on the shortest path; the inner one, between the moving points,
-/// follows `Log` of their ratio as it is (no sign flip), as in Shoemake's `slerp` without
-/// inversion, so the curve stays continuous.
+/// The Slerp between the keys is on the shortest path (the keys are aligned); the two
+/// others — between the control points, and between the two moving points — follow `Log` of
+/// the quaternion ratio as it is (no sign flip), Shoemake's `slerp` without inversion: a flip
+/// would break the curve (or its tangent at the keys) where the two points pass 90° apart on
+/// the quaternion sphere.
 ///
 /// **Derivatives** are analytic. With `A = qᵢ Exp(xφᵢ)`, `B = aᵢ Exp(xψᵢ)`
 /// (`ψᵢ = Log(aᵢ* bᵢ₊₁)`), `X = A* B`, `W = Log X`, `u = 2x(1 − x)` and `v = uW`:
