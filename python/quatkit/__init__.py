@@ -16,5 +16,6 @@ The classes are implemented in Rust (``quatkit._core``); Python holds no math.
 """
 
 from ._core import Quaternion, Rotation, __version__, lerp, nlerp, slerp
+from ._core import GimbalLockWarning
 
-__all__ = ["Quaternion", "Rotation", "lerp", "nlerp", "slerp", "__version__"]
+__all__ = ["Quaternion", "Rotation", "lerp", "nlerp", "slerp", "GimbalLockWarning", "__version__"]

@@ -6,12 +6,14 @@ use pyo3::prelude::*;
 pub mod store;
 mod quaternion;
 mod rotation;
+mod representations;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<quaternion::PyQuaternion>()?;
     m.add_class::<rotation::PyRotation>()?;
+    representations::register(m)?;
     m.add_class::<store_iter::Iter>()?;
     m.add_function(wrap_pyfunction!(rotation::lerp, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::nlerp, m)?)?;
