@@ -115,6 +115,12 @@ fn slerp_has_a_constant_rate_on_every_segment() {
             }
         }
     }
+    // For contrast, the lecture's point: Nlerp (normalised Lerp) does not keep the rate.
+    let (a, b) = (R::identity(), exp([0.0, 0.0, 3.0]));
+    let steps: Vec<f64> = (0..64).map(|j| a.nlerp(b, j as f64 / 64.0).angle_to(a.nlerp(b, (j + 1) as f64 / 64.0))).collect();
+    let (lo, hi) = steps.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &x| (l.min(x), h.max(x)));
+    println!("[accuracy] Nlerp over 3 rad: fastest / slowest step = {:.3} (Slerp: 1 within {:.1e})", hi / lo, spread.value);
+    assert!(hi / lo > 1.7);
     spread.check(1e-11);
     spread_abs.check(1e-15);
     rate.check(2e-15);

@@ -77,6 +77,18 @@ use crate::Rotation;
 use core::str::FromStr;
 
 /// The frame an angular velocity is expressed in.
+///
+/// ```
+/// use quatkit::trajectory::{integrate_angular_velocity, Frame};
+/// use quatkit::{Quaternion, Rotation};
+/// // A quarter turn about x first; then 1 rad about the body's z, which is now the world's y.
+/// let q0 = Rotation::from_rotvec([std::f64::consts::FRAC_PI_2, 0.0, 0.0])?;
+/// let mut q = [[0.0; 4]; 2];
+/// integrate_angular_velocity(&[[0.0, 0.0, 1.0]; 2], &[0.0, 1.0], q0, Frame::Body, &mut q)?;
+/// let world = Rotation::from_rotvec([0.0, -1.0, 0.0])? * q0; // body z = world −y after q0
+/// assert!(Rotation::from_quaternion_unchecked(Quaternion::from_array(q[1])).angle_to(world) < 1e-15);
+/// # Ok::<(), quatkit::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Frame {
     /// The fixed (space, inertial) frame: `q̇ = ½ [0, ω] q`.
@@ -111,7 +123,14 @@ impl FromStr for Frame {
     }
 }
 
-/// What an interpolator is asked for: the rotation or one of its time derivatives.
+/// What an interpolator is asked for: the rotation or one of its time derivatives (the
+/// `order=` of `interp(t, order)`).
+///
+/// ```
+/// use quatkit::trajectory::Order;
+/// assert!(Order::Rotation < Order::AngularVelocity);
+/// assert_eq!(Order::AngularAcceleration as i64, 2);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Order {
     /// Order 0: the rotation.
@@ -149,6 +168,16 @@ impl TryFrom<i64> for Order {
 }
 
 /// The state of a trajectory at one time.
+///
+/// ```
+/// use quatkit::trajectory::{Interpolator, Order, Slerp};
+/// use quatkit::Rotation;
+/// let s = Slerp::new(&[0.0, 1.0], &[Rotation::identity(), Rotation::from_rotvec([0.0f64, 0.5, 0.0])?])?;
+/// let m = s.motion(0.5, Order::AngularVelocity)?;
+/// assert!((m.rotation.angle() - 0.25).abs() < 1e-15);
+/// assert_eq!(m.angular_velocity, [0.0, 0.5, 0.0]);
+/// # Ok::<(), quatkit::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion<T> {
     /// The rotation `q(t)`.
@@ -190,6 +219,25 @@ fn eval_exact<T: Real, I: sealed::Segments<T> + ?Sized>(this: &I, segment: usize
 /// accelerations (see the [module docs](self) for conventions). Implemented by [`Slerp`],
 /// [`Squad`] and [`RotationSpline`]; sealed. Object safe, so a binding can hold a
 /// `Box<dyn Interpolator<f64>>`.
+///
+/// ```
+/// use quatkit::trajectory::{Interpolator, Order, RotationSpline, Slerp, Squad};
+/// use quatkit::Rotation;
+/// let times = [0.0, 1.0, 2.0];
+/// let keys = [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.5, 0.0, 1.0]].map(|v| Rotation::<f64>::from_rotvec(v).unwrap());
+/// let all: Vec<Box<dyn Interpolator<f64>>> = vec![
+///     Box::new(Slerp::new(&times, &keys)?),
+///     Box::new(Squad::new(&times, &keys)?),
+///     Box::new(RotationSpline::natural(&times, &keys)?),
+/// ];
+/// for interp in &all {
+///     // interp(t, order=1) over an array of times:
+///     let mut w = [[0.0; 3]; 2];
+///     interp.derivatives_into(&[0.25, 1.5], Order::try_from(1)?, &mut w)?;
+///     assert!(interp.rotation(1.0)?.angle_to(keys[1]) == 0.0);
+/// }
+/// # Ok::<(), quatkit::Error>(())
+/// ```
 pub trait Interpolator<T: Real>: sealed::Segments<T> + Sync {
     /// The key times `t₀ < … < tₙ`.
     ///

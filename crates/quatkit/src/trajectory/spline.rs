@@ -15,6 +15,17 @@ use crate::so3::{
 use crate::Rotation;
 
 /// The condition at one end of a [`RotationSpline`].
+///
+/// ```
+/// use quatkit::trajectory::{Boundary, Interpolator, RotationSpline};
+/// use quatkit::Rotation;
+/// let keys = [Rotation::identity(), Rotation::from_rotvec([0.0, 0.0, 1.0])?, Rotation::from_rotvec([0.0, 0.0, 2.0])?];
+/// let at_rest = Boundary::AngularVelocity([0.0; 3]);
+/// let s = RotationSpline::new(&[0.0, 1.0, 2.0], &keys, at_rest, at_rest)?;
+/// assert!(s.angular_velocity(0.0)?.iter().all(|w: &f64| w.abs() < 1e-15));
+/// assert!(s.angular_velocity(1.0)?[2] > 1.0); // faster in the middle
+/// # Ok::<(), quatkit::Error>(())
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Boundary<T> {
     /// Zero angular acceleration at the end (a "natural" spline); the same as
