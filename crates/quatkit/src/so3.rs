@@ -12,8 +12,8 @@
 //!
 //! with `a = (1 − cos θ)/θ²`, `b = (θ − sin θ)/θ³` and
 //! `c = 1/θ² − (1 + cos θ)/(2θ sin θ) = (1 − (θ/2) cot(θ/2))/θ²`
-//! (Barfoot, *State Estimation for Robotics*, 2017, §7.1.5; Solà, Deray and Atchuthan,
-//! *A micro Lie theory for state estimation in robotics*, 2018, app. B). They satisfy
+//! (Barfoot, *State Estimation for Robotics*, 2017, ch. 7; Solà, Deray and Atchuthan,
+//! *A micro Lie theory for state estimation in robotics*, 2018, the appendix on SO(3)). They satisfy
 //! `J_r(φ) = J_l(−φ) = J_l(φ)ᵀ` and `J_l(φ) = R(φ) J_r(φ)`.
 //!
 //! In kinematics: if `q(t) = Exp(φ(t)) q₀`, the angular velocity in the world frame
@@ -31,7 +31,7 @@
 //! * Near `θ = π` nothing cancels: `c(π) = 1/π²`. All four are finite and accurate for
 //!   `θ ≤ π`, the range of [`Rotation::to_rotvec`](crate::Rotation::to_rotvec).
 //! * `J_l` and `J_r` are singular at `θ = 2π k` (`k ≥ 1`): their inverses' coefficient
-//!   `c ≈ −1/(π θ (2π − θ))` grows without bound as `θ → 2π`, so `J_l⁻¹`, `J_r⁻¹` have
+//!   `c ≈ 1/(θ (2π − θ))` grows without bound as `θ → 2π`, so `J_l⁻¹`, `J_r⁻¹` have
 //!   entries of order `1/(2π − θ)` there (infinite or NaN where `sin(θ/2)` rounds to 0).
 //!   Keep `θ ≤ π` (or at least well below `2π`) when inverting.
 //!

@@ -67,7 +67,7 @@ fn jacobians_against_mpmath() {
     // make it up), in ulp: componentwise relative accuracy, including the 1e-300 entries.
     let names = ["J_l (left_jacobian)", "J_r (right_jacobian)", "J_l^-1 (left_jacobian_inv)", "J_r^-1 (right_jacobian_inv)"];
     let mut worst: Vec<Worst> = names.iter().map(|&n| Worst::new(n, "ulp")).collect();
-    // Beyond π the inverses' coefficient c ≈ −1/(πθ(2π − θ)) amplifies the rounding of θ by
+    // Beyond π the inverses' coefficient c ≈ 1/(θ(2π − θ)) amplifies the rounding of θ by
     // its condition number θ/(2π − θ) (≈ 21 at θ = 6): a separate, looser bound.
     let mut far = Worst::new("J_l^-1, J_r^-1 at π < θ <= 6", "ulp");
     for (phi, refs) in REFERENCE.iter() {
