@@ -23,14 +23,15 @@ build: venv
 	$(VENV)/bin/maturin develop --release --quiet
 
 # The core's tests and the pytest suite. --show-output prints the worst errors the accuracy
-# tests measured ([accuracy] lines), the drift and the KS statistics.
+# tests measured ([accuracy] lines), the drift and the KS statistics. The proptest seed is
+# fixed here so that CI is reproducible; plain `cargo test` explores new cases every run.
 test: test-rust test-python
 
 test-rust:
-	cargo test --workspace --exclude quatkit-py -- --show-output
+	PROPTEST_RNG_SEED=20261213 cargo test --workspace --exclude quatkit-py -- --show-output
 
 test-python: build
-	$(VPY) -m pytest -q tests
+	$(VPY) -m pytest -q tests --hypothesis-seed=20261213
 
 demo: build
 	$(VPY) -m quatkit demo

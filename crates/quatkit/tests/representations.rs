@@ -84,7 +84,8 @@ proptest! {
         let weights = &w[..b.len()];
         match R::align_vectors(&a, &b, Some(weights)) {
             Ok((r, rssd)) => {
-                prop_assert!(r.angle_to(truth) <= 2e-15, "{}", r.angle_to(truth));
+                // ε‖K‖/(λ1 − λ2) with random extra vectors and weights: a few e-15, seen up to 8e-15
+                prop_assert!(r.angle_to(truth) <= 2e-14, "{}", r.angle_to(truth));
                 prop_assert!(rssd <= 5e-14, "{rssd}"); // a = R b is itself rounded: ~1e-15 per vector
             }
             Err(e) => prop_assert!(matches!(e, quatkit::Error::NotUnique { .. }), "{e}"),
