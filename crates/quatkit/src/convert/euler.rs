@@ -201,7 +201,7 @@ impl<T: Real> Rotation<T> {
     /// # Errors
     /// [`Error::InvalidArgument`] for a bad sequence or one without 3 axes.
     pub fn to_euler(self, seq: &str) -> Result<Euler<T>, Error> {
-        Ok(self.to_euler_seq(EulerSequence::parse(seq)?)?)
+        self.to_euler_seq(EulerSequence::parse(seq)?)
     }
 
     /// [`to_euler`](Self::to_euler) with a parsed sequence.
