@@ -306,7 +306,8 @@ mod tests {
         assert_eq!(out[1], a.lerp(b, 0.25).unwrap().to_array());
         let f = a.quaternion() * 0.75 + b.quaternion() * 0.25;
         for (got, want) in out[1].iter().zip((f / f.norm()).to_array()) {
-            assert!((got - want).abs() < 1e-16f64);
+            let d: f64 = got - want;
+            assert!(d.abs() < 1e-16);
         }
         let minus_a = (-a.quaternion()).to_array();
         let e = lerp(&[a.to_array()], &[minus_a], &[0.0, 0.25, 0.5], &mut out).unwrap_err();
