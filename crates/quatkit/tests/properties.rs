@@ -1,25 +1,13 @@
 //! Property-based tests (proptest) on random and adversarial inputs: angles near 0 and π,
 //! nearly equal and nearly opposite rotations.
 
+mod common;
+use common::strategies::{axis, hard_angle};
 use proptest::prelude::*;
 use quatkit::{Quaternion, Rotation};
 use std::f64::consts::PI;
 
 type R = Rotation<f64>;
-
-fn axis() -> impl Strategy<Value = [f64; 3]> {
-    prop::array::uniform3(-1.0f64..1.0).prop_filter("non-zero axis", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
-}
-
-/// Angles that stress the formulas: tiny, near π, exactly π, and ordinary.
-fn hard_angle() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        (-300.0f64..-4.0).prop_map(|e| 10f64.powf(e)),
-        (-15.0f64..-2.0).prop_map(|e| PI - 10f64.powf(e)),
-        Just(PI),
-        0.0f64..PI,
-    ]
-}
 
 fn rotation() -> impl Strategy<Value = R> {
     prop_oneof![

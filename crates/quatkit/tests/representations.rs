@@ -1,24 +1,13 @@
 //! MRP, Gibbs vectors, shortest arcs, Wahba's problem and the mean: properties on random
 //! and adversarial inputs (the mpmath comparisons are in accuracy_estimates.rs).
 
+mod common;
+use common::strategies::{axis, hard_angle};
 use proptest::prelude::*;
 use quatkit::{Quaternion, Rotation};
 use std::f64::consts::PI;
 
 type R = Rotation<f64>;
-
-fn axis() -> impl Strategy<Value = [f64; 3]> {
-    prop::array::uniform3(-1.0f64..1.0).prop_filter("non-zero", |a| a.iter().map(|x| x * x).sum::<f64>() > 1e-6)
-}
-
-fn hard_angle() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        (-300.0f64..-4.0).prop_map(|e| 10f64.powf(e)),
-        (-15.0f64..-2.0).prop_map(|e| PI - 10f64.powf(e)),
-        Just(PI),
-        0.0f64..PI,
-    ]
-}
 
 fn rotation() -> impl Strategy<Value = R> {
     (axis(), hard_angle()).prop_map(|(a, t)| R::from_axis_angle(a, t).unwrap())

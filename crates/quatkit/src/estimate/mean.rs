@@ -3,7 +3,7 @@
 //! eigenvector of `M = Σ wᵢ qᵢ qᵢᵀ`. It minimises the weighted sum of squared Frobenius
 //! distances `‖R(q) − R(qᵢ)‖²`, and flipping the sign of any `qᵢ` leaves `M` unchanged.
 
-use crate::error::{check_finite, Error};
+use crate::error::Error;
 use crate::linalg::top_eigenvector;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -29,15 +29,7 @@ impl<T: Real> Rotation<T> {
         if rotations.is_empty() {
             return Err(Error::InvalidArgument { what: WHAT, message: "the mean of no rotations is undefined".into() });
         }
-        if let Some(w) = weights {
-            if w.len() != rotations.len() {
-                return Err(Error::LengthMismatch { what: "mean: weights", expected: rotations.len(), found: w.len() });
-            }
-            check_finite(WHAT, w)?;
-            if w.iter().any(|x| *x < T::zero()) || w.iter().all(|x| *x == T::zero()) {
-                return Err(Error::InvalidArgument { what: WHAT, message: "weights must be non-negative and not all zero".into() });
-            }
-        }
+        super::check_weights(WHAT, "mean: weights", weights, rotations.len())?;
         let mut m = [[0.0f64; 4]; 4];
         for (n, r) in rotations.iter().enumerate() {
             let q = r.to_array().map(<T as Real>::as_f64);

@@ -41,15 +41,7 @@ impl<T: Real> Rotation<T> {
         if a.is_empty() {
             return Err(Error::InvalidArgument { what: WHAT, message: "no vectors given".into() });
         }
-        if let Some(w) = weights {
-            if w.len() != a.len() {
-                return Err(Error::LengthMismatch { what: "align_vectors: weights", expected: a.len(), found: w.len() });
-            }
-            check_finite(WHAT, w)?;
-            if w.iter().any(|x| *x < T::zero()) || w.iter().all(|x| *x == T::zero()) {
-                return Err(Error::InvalidArgument { what: WHAT, message: "weights must be non-negative and not all zero".into() });
-            }
-        }
+        super::check_weights(WHAT, "align_vectors: weights", weights, a.len())?;
         for (x, y) in a.iter().zip(b) {
             check_finite(WHAT, &[x[0], x[1], x[2], y[0], y[1], y[2]])?;
         }

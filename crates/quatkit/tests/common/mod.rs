@@ -2,6 +2,8 @@
 //! error measures the accuracy targets are stated in.
 #![allow(dead_code)]
 
+pub mod strategies;
+
 use quatkit::{Quaternion, Real, Rotation};
 use serde_json::Value;
 use std::sync::OnceLock;
