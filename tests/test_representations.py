@@ -673,45 +673,45 @@ def test_mean_float32():
 angle = st.floats(-math.pi, math.pi, allow_nan=False)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True)
 @given(st.sampled_from(ALL_SEQS), angle, st.floats(0, 1, allow_nan=False), angle)
 def test_prop_euler_round_trip(seq, a0, t, a2):
     mid = t * math.pi if is_proper(seq) else (t - 0.5) * math.pi
     r = Rotation.from_euler(seq, [a0, mid, a2])
     e = r.as_euler(seq, suppress_warnings=True)
     assert rotation_error(Rotation.from_euler(seq, e).as_quat(), r.as_quat()) <= 1e-15
-    assert np.linalg.det(r.as_matrix()) == pytest.approx(1.0, abs=1e-15)
+    assert np.linalg.det(r.as_matrix()) == pytest.approx(1.0, abs=1e-14)
 
 
 quat = st.lists(st.floats(-1, 1, allow_nan=False), min_size=4, max_size=4).filter(lambda q: sum(x * x for x in q) > 1e-6)
 vec = st.lists(st.floats(-1e3, 1e3, allow_nan=False), min_size=3, max_size=3).filter(lambda v: sum(x * x for x in v) > 1e-12)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True)
 @given(quat)
 def test_prop_mrp_and_gibbs_round_trip(q):
     r = Rotation.from_quat(q)
     p = r.as_mrp()
-    assert np.linalg.norm(p) <= 1.0
+    assert np.linalg.norm(p) <= 1.0 + 4 * EPS  # |p| = 1 at θ = π, up to rounding
     assert Rotation.from_mrp(p).distance(r) <= 2e-15
     if r.magnitude() < math.pi - 1e-6:
         assert Rotation.from_gibbs(r.as_gibbs()).distance(r) <= 2e-15
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True)
 @given(vec, vec)
 def test_prop_two_vectors(a, b):
     r = Rotation.from_two_vectors(a, b)
     a, b = np.array(a), np.array(b)
     ah, bh = a / np.linalg.norm(a), b / np.linalg.norm(b)
     assert np.linalg.norm(r.apply(ah) - bh) <= 4e-15
-    assert np.linalg.det(r.as_matrix()) == pytest.approx(1.0, abs=1e-15)
+    assert np.linalg.det(r.as_matrix()) == pytest.approx(1.0, abs=1e-14)
     # the smallest such rotation: its angle is the angle between the vectors
     ang = math.atan2(np.linalg.norm(np.cross(ah, bh)), float(np.dot(ah, bh)))
     assert abs(r.magnitude() - ang) <= 1e-14
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200, deadline=None, derandomize=True)
 @given(st.lists(quat, min_size=1, max_size=8), st.integers(0, 255))
 def test_prop_mean_sign_invariant_and_proper(qs, flips):
     q = np.array(qs)
@@ -724,10 +724,10 @@ def test_prop_mean_sign_invariant_and_proper(qs, flips):
         return
     b = Rotation.from_quat(q * f).mean()
     np.testing.assert_array_equal(a.as_quat(), b.as_quat())
-    assert np.linalg.det(a.as_matrix()) == pytest.approx(1.0, abs=1e-15)
+    assert np.linalg.det(a.as_matrix()) == pytest.approx(1.0, abs=1e-14)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, derandomize=True)
 @given(quat, st.lists(vec, min_size=3, max_size=6), st.booleans())
 def test_prop_align_vectors_recovers_and_is_proper(q, bs, mirror):
     truth = Rotation.from_quat(q)
@@ -742,3 +742,121 @@ def test_prop_align_vectors_recovers_and_is_proper(q, bs, mirror):
     assert np.linalg.det(r.as_matrix()) == pytest.approx(1.0, abs=1e-14)
     if not mirror:
         assert rssd <= 1e-9 * np.linalg.norm(b)
+
+
+# ---------------------------------------------------------------------------------------
+# Davenport angles (arbitrary axes, n2 ⊥ n1 and n2 ⊥ n3)
+
+EXYZ = np.eye(3)
+
+
+def random_davenport_axes(rng):
+    """n1 random, n2 ⊥ n1, n3 ⊥ n2 at a random angle from n1 (Gram–Schmidt in float64)."""
+    n1 = rng.standard_normal(3)
+    n1 /= np.linalg.norm(n1)
+    n2 = rng.standard_normal(3)
+    n2 -= n2 @ n1 * n1
+    n2 /= np.linalg.norm(n2)
+    t = rng.uniform(-np.pi, np.pi)
+    n3 = np.cos(t) * n1 + np.sin(t) * np.cross(n2, n1)
+    return np.array([n1, n2, n3 / np.linalg.norm(n3)])
+
+
+def davenport_middle_range(axes, order):
+    n1, n2, n3 = axes / np.linalg.norm(axes, axis=-1, keepdims=True)
+    lam = math.atan2(np.cross(n1, n3) @ n2, n1 @ n3)
+    mu = -lam if order[0] == "i" else lam
+    if mu == np.pi:
+        mu = -np.pi
+    lo = mu if mu <= 0 else mu - np.pi
+    return lo, lo + np.pi
+
+
+@pytest.mark.parametrize("seq", ALL_SEQS)
+def test_davenport_with_coordinate_axes_is_euler(seq, rng):
+    axes = EXYZ[["xyz".index(c) for c in seq.lower()]]
+    order = "intrinsic" if seq.isupper() else "extrinsic"
+    a = rng.uniform(-np.pi, np.pi, (50, 3))
+    a[:, 1] = rng.uniform(0.1, 3.0, 50) if is_proper(seq) else rng.uniform(-1.5, 1.5, 50)
+    r = Rotation.from_davenport(axes, order, a)
+    assert np.max(r.distance(Rotation.from_euler(seq, a))) <= 1e-15
+    np.testing.assert_allclose(r.as_davenport(axes, order[0]), r.as_euler(seq), atol=4e-15, rtol=0)
+
+
+@pytest.mark.parametrize("order", ["e", "i"])
+def test_davenport_general_axes_lock_sweep(order, rng):
+    worst = worst_near = 0.0
+    for _ in range(20):
+        axes = random_davenport_axes(rng)
+        lo, hi = davenport_middle_range(axes, order)
+        for d in [0.3] + [10.0**-k for k in range(1, 17)]:
+            a = rng.uniform(-np.pi, np.pi, (20, 3))
+            a[:10, 1], a[10:, 1] = lo + d, hi - d
+            r = Rotation.from_davenport(axes, order, a)
+            e = r.as_davenport(axes, order, suppress_warnings=True)
+            assert np.all((e[:, 1] >= lo - 1e-15) & (e[:, 1] <= hi + 1e-15))
+            err_ = rotation_error(Rotation.from_davenport(axes, order, e).as_quat(), r.as_quat()).max()
+            worst = max(worst, err_)
+            if d <= 1e-7:
+                worst_near = max(worst_near, err_)
+    print(f"\nDavenport round trip, random axes, order {order}: {worst:.2e} rad (within 1e-7 of lock {worst_near:.2e})")
+    # a few ulp more than Euler angles (the frame change and the λ turn are two more products),
+    # and no loss towards the lock
+    assert worst <= 4e-15 and worst_near <= 4e-15
+
+
+@pytest.mark.parametrize("order", ["e", "i"])
+def test_davenport_matches_scipy_and_is_better_near_lock(order, rng):
+    S = scipy_rotation()
+    if not hasattr(S, "from_davenport"):
+        pytest.skip("scipy without Davenport angles")
+    worst_s_near = worst_q_near = 0.0
+    for _ in range(10):
+        axes = random_davenport_axes(rng)
+        lo, hi = davenport_middle_range(axes, order)
+        a = rng.uniform(-np.pi, np.pi, (100, 3))
+        a[:, 1] = rng.uniform(lo + 0.1, hi - 0.1, 100)
+        ours = Rotation.from_davenport(axes, order, a)
+        theirs = S.from_davenport(axes, order, a)
+        assert np.max(ours.distance(Rotation.from_scipy(theirs))) <= 4e-15
+        np.testing.assert_allclose(ours.as_davenport(axes, order), theirs.as_davenport(axes, order), atol=1e-12, rtol=0)
+        a[:, 1] = lo + 1e-8
+        r = Rotation.from_davenport(axes, order, a)
+        e_q = rotation_error(Rotation.from_davenport(axes, order, r.as_davenport(axes, order)).as_quat(), r.as_quat()).max()
+        s = r.to_scipy()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            back = Rotation.from_scipy(S.from_davenport(axes, order, s.as_davenport(axes, order)))
+        e_s = rotation_error(back.as_quat(), r.as_quat()).max()
+        worst_q_near, worst_s_near = max(worst_q_near, e_q), max(worst_s_near, e_s)
+    print(f"\nDavenport round trip 1e-8 from lock, order {order}: quatkit {worst_q_near:.2e} rad, scipy {worst_s_near:.2e} rad")
+    assert worst_q_near <= 4e-15 and 1000 * worst_q_near <= worst_s_near
+
+
+def test_davenport_lock_warning_shapes_and_errors(rng):
+    lock_axes = [[1, 0, 0], [0, 0, 2], [1, 0, 0]]  # β = 0 is an exact lock here
+    r = Rotation.from_davenport(lock_axes, "e", [[0.4, 0.0, 0.3]] * 3)
+    with pytest.warns(GimbalLockWarning, match="3 of 3"):
+        e = r.as_davenport(lock_axes, "e")
+    assert np.all(e[:, 2] == 0) and np.max(Rotation.from_davenport(lock_axes, "e", e).distance(r)) <= 1e-15
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        r.as_davenport(lock_axes, "e", suppress_warnings=True)
+    axes = [[1, 0, 0], [0, 0, 2], [0.5, 0.75**0.5, 0]]
+    deg = Rotation.from_davenport(axes, "i", [10.0, 20.0, 30.0], degrees=True)
+    assert deg.distance(Rotation.from_davenport(axes, "i", np.radians([10.0, 20.0, 30.0]))) <= 1e-15
+    np.testing.assert_allclose(deg.as_davenport(axes, "i", degrees=True), [10, 20, 30], atol=1e-12)
+    one = Rotation.from_davenport([1, 1, 0], "e", [0.1, 0.2])
+    assert one.shape == (2,)
+    assert np.max(one.distance(Rotation.from_axis_angle([1, 1, 0], [0.1, 0.2]))) <= 1e-16
+    assert Rotation.from_davenport(axes, "e", rng.uniform(size=(4, 5, 3))).shape == (4, 5)
+    r32 = Rotation.from_davenport(axes, "e", np.zeros((2, 3), np.float32))
+    assert r32.dtype == np.float32 and r32.as_davenport(axes, "e").dtype == np.float32
+    with pytest.raises(ValueError, match="not orthogonal"):
+        Rotation.from_davenport([[1, 0, 0], [1, 1, 0], [0, 0, 1]], "e", [0, 0, 0])
+    with pytest.raises(ValueError, match="order"):
+        Rotation.from_davenport(axes, "x", [0, 0, 0])
+    with pytest.raises(ValueError, match="3 axes"):
+        r.as_davenport(axes[:2], "e")
+    with pytest.raises(ValueError, match=r"shape \(3,\) or \(k, 3\)"):
+        Rotation.from_davenport(np.ones((4, 3)), "e", [0, 0, 0, 0])

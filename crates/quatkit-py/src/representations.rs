@@ -12,6 +12,7 @@ use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyInt, PyTuple};
 use quatkit::batch;
+use quatkit::convert::davenport::{self, DavenportAxes};
 use quatkit::convert::euler::EulerSequence;
 use quatkit::Rotation;
 use std::borrow::Cow;
@@ -120,6 +121,28 @@ fn mean_axes(axis: Option<&Bound<'_, PyAny>>, ndim: usize, ctx: &str) -> PyResul
     Ok(out)
 }
 
+/// Davenport axes `(k, 3)` (or `(3,)` for one) and an order `"e"`/`"extrinsic"`/`"i"`/`"intrinsic"`.
+fn davenport_axes<T: Elem>(axes: &FArr<'_>, order: &str, ctx: &str) -> PyResult<DavenportAxes<T>> {
+    let intrinsic = match order {
+        "e" | "extrinsic" => false,
+        "i" | "intrinsic" => true,
+        o => {
+            return Err(PyValueError::new_err(format!(
+                "{ctx}: order must be \"e\"/\"extrinsic\" or \"i\"/\"intrinsic\", got {o:?}"
+            )))
+        }
+    };
+    let ok = matches!(axes.shape(), [3] | [1..=3, 3]);
+    if !ok {
+        return Err(PyValueError::new_err(format!(
+            "{ctx}: axes must have shape (3,) or (k, 3) with k = 1, 2 or 3, got shape {}",
+            fmt_shape(axes.shape())
+        )));
+    }
+    let a: &[[T; 3]] = packed(T::farr(axes).unwrap());
+    DavenportAxes::new(a, intrinsic).map_err(|e| err(ctx, &[], e))
+}
+
 #[pymethods]
 impl PyRotation {
     /// from_euler(seq, angles, degrees=False) -> Rotation
@@ -198,6 +221,84 @@ impl PyRotation {
                 format!("as_euler({seq:?}): the rotation is exactly at gimbal lock; its third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
             } else {
                 format!("as_euler({seq:?}): {locks} of {n} rotations are exactly at gimbal lock; their third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
+            };
+            let msg = std::ffi::CString::new(msg).expect("no NUL in the message");
+            PyErr::warn(py, &py.get_type::<GimbalLockWarning>(), &msg, 1)?;
+        }
+        Ok(out)
+    }
+
+    /// from_davenport(axes, order, angles, degrees=False) -> Rotation
+    ///
+    /// Rotations from Davenport angles: turns about arbitrary ``axes`` ``(k, 3)`` (``k`` = 1 to
+    /// 3, any non-zero lengths; ``(3,)`` for one), each orthogonal to the next (to 1e-7).
+    /// ``order="extrinsic"`` (``"e"``): ``q = q_{n₃}(γ) q_{n₂}(β) q_{n₁}(α)`` about the fixed
+    /// axes; ``"intrinsic"`` (``"i"``): ``q = q_{n₁}(α) q_{n₂}(β) q_{n₃}(γ)`` about the moving
+    /// ones, as scipy's ``from_davenport``. Euler angles are the case of coordinate axes.
+    /// ``angles`` as in ``from_euler``: ``(..., k)``, or for one axis any shape.
+    #[staticmethod]
+    #[pyo3(signature = (axes, order, angles, degrees = false))]
+    fn from_davenport(py: Python<'_>, axes: &Bound<'_, PyAny>, order: &str, angles: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Self> {
+        const CTX: &str = "Rotation.from_davenport";
+        let dt = pick_dt(&[Some(angles), Some(axes)]);
+        let arr = float_array(angles, dt, &format!("{CTX}: angles"))?;
+        let ax = float_array(axes, Some(arr.dt()), &format!("{CTX}: axes"))?;
+        let st = with_t!(arr.dt(), T => {
+            let dav = davenport_axes::<T>(&ax, order, CTX)?;
+            let k = dav.len();
+            let shape = if k == 1 {
+                arr.shape().to_vec()
+            } else {
+                lead(arr.shape(), &[k], &format!("{CTX}: angles for {k} axes"))?.to_vec()
+            };
+            let a = radians(T::farr(&arr).unwrap(), degrees);
+            out_q::<T>(py, &shape, CTX, |o| davenport::batch::from_davenport(&dav, &a, o))?
+        });
+        Ok(PyRotation { s: st })
+    }
+
+    /// as_davenport(axes, order, degrees=False, *, suppress_warnings=False) -> ndarray
+    ///
+    /// Davenport angles ``(..., 3)`` about three ``axes`` ``(3, 3)`` (see ``from_davenport``),
+    /// by reduction to the Euler angles of the proper sequence ``n₁, n₂, n₁`` (Bernardes &
+    /// Viollet 2022): the same accuracy near gimbal lock. With ``λ`` the angle from ``n₁`` to
+    /// ``n₃`` about ``n₂`` and ``μ = λ`` (extrinsic) or ``−λ`` (intrinsic), the middle angle is
+    /// in the interval of length π ending at ``μ`` that holds 0 (``[0, π]`` for proper Euler
+    /// axes, ``[−π/2, π/2]`` for Tait–Bryan ones, as scipy), the outer ones in ``(−π, π]``.
+    /// At an exact gimbal lock the third angle is 0 and a ``GimbalLockWarning`` is warned
+    /// unless ``suppress_warnings=True``.
+    #[pyo3(signature = (axes, order, degrees = false, *, suppress_warnings = false))]
+    fn as_davenport<'py>(
+        &self,
+        py: Python<'py>,
+        axes: &Bound<'py, PyAny>,
+        order: &str,
+        degrees: bool,
+        suppress_warnings: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        const CTX: &str = "Rotation.as_davenport";
+        let ax = float_array(axes, Some(self.s.dt()), &format!("{CTX}: axes"))?;
+        let mut locks = 0usize;
+        let n = self.s.size();
+        let out = with_t!(self.s.dt(), T => {
+            let dav = davenport_axes::<T>(&ax, order, CTX)?;
+            if dav.len() != 3 {
+                return Err(PyValueError::new_err(format!("{CTX}: needs 3 axes to solve for, got {}", dav.len())));
+            }
+            let v = T::view(&self.s).unwrap();
+            out_array::<T, [T; 3]>(py, v.shape, &[3], CTX, |o| {
+                locks = davenport::batch::to_davenport(&dav, v.data, o)?;
+                if degrees {
+                    o.iter_mut().for_each(|e| *e = e.map(|c| c.to_degrees()));
+                }
+                Ok(())
+            })?.into_any()
+        });
+        if locks > 0 && !suppress_warnings {
+            let msg = if self.s.is_single() {
+                "as_davenport: the rotation is exactly at gimbal lock; its third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.".to_string()
+            } else {
+                format!("as_davenport: {locks} of {n} rotations are exactly at gimbal lock; their third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
             };
             let msg = std::ffi::CString::new(msg).expect("no NUL in the message");
             PyErr::warn(py, &py.get_type::<GimbalLockWarning>(), &msg, 1)?;

@@ -3,6 +3,7 @@
 //! | file | representation |
 //! |---|---|
 //! | [`axis_angle`] | `(k̂, θ)` ↔ `[cos θ/2, sin θ/2 k̂]` |
+//! | [`davenport`] | Davenport angles about arbitrary axes (`n₂ ⊥ n₁, n₃`), via the Euler code |
 //! | [`euler`] | Euler angles, 12 sequences × intrinsic/extrinsic (Bernardes & Viollet 2022) |
 //! | [`gibbs`] | classical Rodrigues / Gibbs vector `tan(θ/2) k̂` |
 //! | [`matrix`] | 3×3 rotation matrix (row-major `[[T; 3]; 3]`, acting on column vectors) |
@@ -13,6 +14,7 @@
 //! their documentation.
 
 pub mod axis_angle;
+pub mod davenport;
 pub mod euler;
 pub mod gibbs;
 pub mod matrix;
