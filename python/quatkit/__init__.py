@@ -12,10 +12,18 @@ float64 and float32 are both native and never mixed silently: float32 in gives f
 and combining the two precisions is a ``TypeError`` (convert with ``.astype``). Python
 numbers, lists and integer arrays adopt the precision at hand.
 
+Trajectories: the keyframe interpolators ``Slerp``, ``Squad`` and ``RotationSpline``
+(``interp(t, order=0|1|2)``: rotations, angular velocity, angular acceleration, world
+frame), ``angular_velocity`` of samples, ``integrate_angular_velocity``; the SO(3) Jacobians
+in ``quatkit.so3``; figures in ``quatkit.plot`` (needs the ``plot`` extra, matplotlib).
+
 The classes are implemented in Rust (``quatkit._core``); Python holds no math.
 """
 
 from ._core import Quaternion, Rotation, __version__, lerp, nlerp, slerp
 from ._core import GimbalLockWarning
+from ._core import Interpolator, RotationSpline, Slerp, Squad, angular_velocity, integrate_angular_velocity
+from . import so3
 
-__all__ = ["Quaternion", "Rotation", "lerp", "nlerp", "slerp", "GimbalLockWarning", "__version__"]
+__all__ = ["Quaternion", "Rotation", "lerp", "nlerp", "slerp", "GimbalLockWarning", "__version__",
+           "Interpolator", "Slerp", "Squad", "RotationSpline", "angular_velocity", "integrate_angular_velocity", "so3"]

@@ -1,6 +1,6 @@
 """Type stubs for quatkit._core (the Rust extension). See the docstrings for the formulas."""
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any, Literal, SupportsIndex, TypeAlias, final, overload
 
 
@@ -8,7 +8,9 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
-__all__ = ["__version__", "Quaternion", "Rotation", "_Iter", "lerp", "nlerp", "slerp", "_rotation_from_unit", "GimbalLockWarning"]
+__all__ = ["__version__", "Quaternion", "Rotation", "_Iter", "lerp", "nlerp", "slerp", "_rotation_from_unit", "GimbalLockWarning",
+           "Interpolator", "Slerp", "Squad", "RotationSpline", "angular_velocity", "integrate_angular_velocity",
+           "so3_left_jacobian", "so3_right_jacobian", "so3_left_jacobian_inv", "so3_right_jacobian_inv"]
 
 _Float: TypeAlias = np.float64 | np.float32
 _DType: TypeAlias = type[np.float64] | type[np.float32] | np.dtype[Any] | Literal["float64", "float32"] | None
@@ -171,6 +173,53 @@ def lerp(r0: Rotation, r1: Rotation, t: _Real | _ArrayLike) -> Rotation: ...
 def nlerp(r0: Rotation, r1: Rotation, t: _Real | _ArrayLike) -> Rotation: ...
 def slerp(r0: Rotation, r1: Rotation, t: _Real | _ArrayLike) -> Rotation: ...
 def _rotation_from_unit(quat: _ArrayLike) -> Rotation: ...
+
+# trajectories (crates/quatkit-py/src/trajectory.rs)
+class Interpolator:
+    """Base of Slerp, Squad, RotationSpline: ``interp(t, order=0)`` gives rotations (order 0),
+    the angular velocity (1, rad/s) or the angular acceleration (2, rad/s²), world frame."""
+
+    @overload
+    def __call__(self, t: _Real | _ArrayLike, order: Literal[0] = 0) -> Rotation: ...
+    @overload
+    def __call__(self, t: _Real | _ArrayLike, order: Literal[1, 2]) -> npt.NDArray[_Float]: ...
+    @property
+    def times(self) -> npt.NDArray[_Float]: ...
+    @property
+    def rotations(self) -> Rotation: ...
+    @property
+    def dtype(self) -> np.dtype[_Float]: ...
+    def __len__(self) -> int: ...
+
+@final
+class Slerp(Interpolator):
+    def __init__(self, times: _ArrayLike, rotations: Rotation) -> None: ...
+
+@final
+class Squad(Interpolator):
+    def __init__(self, times: _ArrayLike, rotations: Rotation) -> None: ...
+
+_Boundary: TypeAlias = Literal["natural"] | _ArrayLike | tuple[Literal["angular_velocity", "angular_acceleration"], _ArrayLike] | None
+
+@final
+class RotationSpline(Interpolator):
+    def __init__(self, times: _ArrayLike, rotations: Rotation, *, start: _Boundary = "natural", end: _Boundary = "natural") -> None: ...
+
+def angular_velocity(rotations: Rotation, times: _ArrayLike, frame: Literal["world", "body"] = "world") -> npt.NDArray[_Float]: ...
+def integrate_angular_velocity(
+    omega: _ArrayLike | Callable[[float], _ArrayLike],
+    times: _ArrayLike,
+    initial: Rotation | None = None,
+    frame: Literal["world", "body"] = "world",
+    *,
+    max_step: float | None = None,
+) -> Rotation: ...
+
+# SO(3) Jacobians (crates/quatkit-py/src/so3.rs), re-exported by quatkit.so3
+def so3_left_jacobian(rotvec: _ArrayLike) -> npt.NDArray[_Float]: ...
+def so3_right_jacobian(rotvec: _ArrayLike) -> npt.NDArray[_Float]: ...
+def so3_left_jacobian_inv(rotvec: _ArrayLike) -> npt.NDArray[_Float]: ...
+def so3_right_jacobian_inv(rotvec: _ArrayLike) -> npt.NDArray[_Float]: ...
 
 @final
 class _Iter:

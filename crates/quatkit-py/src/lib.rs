@@ -7,6 +7,8 @@ pub mod store;
 mod quaternion;
 mod rotation;
 mod representations;
+mod so3;
+mod trajectory;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -14,6 +16,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<quaternion::PyQuaternion>()?;
     m.add_class::<rotation::PyRotation>()?;
     representations::register(m)?;
+    trajectory::register(m)?;
+    so3::register(m)?;
     m.add_class::<store_iter::Iter>()?;
     m.add_function(wrap_pyfunction!(rotation::lerp, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::nlerp, m)?)?;
