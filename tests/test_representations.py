@@ -625,6 +625,7 @@ def test_mean_axis_handling(rng):
     assert r.mean(w5).distance(r.mean(np.broadcast_to(w5, (3, 4, 5)))) == 0
     single = Rotation.from_rotvec([0.1, 0.2, 0.3])
     assert single.mean().distance(single) <= 1e-16
+    assert r.mean(axis=np.int64(1)).distance(m1).max() == 0
     with pytest.raises(ValueError, match="out of bounds"):
         r.mean(axis=3)
     with pytest.raises(ValueError, match="repeated"):

@@ -10,7 +10,7 @@ use crate::with_t;
 use numpy::PyArrayDyn;
 use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyInt, PyTuple};
+use pyo3::types::PyTuple;
 use quatkit::batch;
 use quatkit::convert::davenport::{self, DavenportAxes};
 use quatkit::convert::euler::EulerSequence;
@@ -95,10 +95,10 @@ fn mean_axes(axis: Option<&Bound<'_, PyAny>>, ndim: usize, ctx: &str) -> PyResul
     let Some(axis) = axis.filter(|a| !a.is_none()) else {
         return Ok((0..ndim).collect());
     };
-    let list: Vec<i64> = if axis.cast::<PyInt>().is_ok() {
-        vec![axis.extract()?]
-    } else if let Ok(t) = axis.cast::<PyTuple>() {
+    let list: Vec<i64> = if let Ok(t) = axis.cast::<PyTuple>() {
         t.extract().map_err(|_| PyTypeError::new_err(format!("{ctx}: axis must be None, an int or a tuple of ints")))?
+    } else if let Ok(a) = axis.extract::<i64>() {
+        vec![a] // Python and NumPy integers (anything with __index__)
     } else {
         return Err(PyTypeError::new_err(format!("{ctx}: axis must be None, an int or a tuple of ints, got {}", type_name(axis))));
     };
@@ -489,7 +489,7 @@ impl PyRotation {
                     let d = T::farr(x).unwrap();
                     let ws = x.shape();
                     let along_axis = reduced.len() == 1 && ws.len() == 1 && nd > 1 && ws[0] == shape[reduced[0]]
-                        && axis.is_some_and(|a| a.cast::<PyInt>().is_ok());
+                        && axis.is_some_and(|a| !a.is_none() && a.cast::<PyTuple>().is_err());
                     let wshape: Vec<usize> = if along_axis {
                         (0..nd).map(|i| if i == reduced[0] { ws[0] } else { 1 }).collect()
                     } else {
