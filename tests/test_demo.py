@@ -12,7 +12,8 @@ def test_demo_claims_all_hold():
     failed = demo.run(out)
     text = out.getvalue()
     assert failed == 0, text
-    for needle in ["ij = k", "ji = -k", "Shepperd", "Lerp", "Slerp", "Kolmogorov", "renormalized()", "2 sin(θ/4)"]:
+    for needle in ["ij = k", "ji = -k", "Shepperd", "Lerp", "Slerp", "Kolmogorov", "renormalized()", "2 sin(θ/4)",
+                   "RotationSpline: ω and dω/dt continuous", "Magnus: convergence order 4"]:
         assert needle in text
     assert "FAIL" not in text
 

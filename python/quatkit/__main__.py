@@ -9,13 +9,17 @@ import sys
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="quatkit", description="quatkit: quaternions and 3-D rotations")
     sub = parser.add_subparsers(dest="command")
-    sub.add_parser("demo", help="the lecture 'Introduction to quaternions', slide by slide, computed with quatkit")
+    demo = sub.add_parser("demo", help="the lecture 'Introduction to quaternions', slide by slide, computed with quatkit, "
+                                       "with trajectories and the lecture's figures")
+    demo.add_argument("--out", metavar="DIR", default="quatkit-figures",
+                      help="where to write the figures (PNG; default ./quatkit-figures)")
+    demo.add_argument("--no-figures", action="store_true", help="do not draw the figures")
     sub.add_parser("version", help="print the version")
     args = parser.parse_args(argv)
     if args.command == "demo":
         from .demo import run
 
-        return 1 if run() else 0
+        return 1 if run(figures_dir=None if args.no_figures else args.out) else 0
     if args.command == "version":
         from . import __version__
 

@@ -13,7 +13,8 @@ import sys
 
 import numpy as np
 
-from . import Quaternion, Rotation, lerp, slerp
+from . import Quaternion, Rotation, RotationSpline, Slerp, Squad, angular_velocity, integrate_angular_velocity, lerp, slerp
+from . import so3
 
 EPS = np.finfo(np.float64).eps
 
@@ -43,8 +44,10 @@ def _vec(q: Quaternion) -> np.ndarray:
     return np.asarray(q.vector, dtype=np.float64)
 
 
-def run(out=sys.stdout) -> int:
-    """Prints the walk-through; returns the number of failed claims."""
+def run(out=sys.stdout, figures_dir=None) -> int:
+    """Prints the walk-through; returns the number of failed claims. With ``figures_dir``,
+    also writes the lecture's figures there (``quatkit.plot``; skipped with a note when
+    matplotlib is not installed)."""
     rep = Report(out)
     one = Quaternion(1.0, 0.0, 0.0, 0.0)
     i, j, k = Quaternion(0.0, 1.0, 0.0, 0.0), Quaternion(0.0, 0.0, 1.0, 0.0), Quaternion(0.0, 0.0, 0.0, 1.0)
@@ -262,12 +265,92 @@ def run(out=sys.stdout) -> int:
     power = Rotation((q1_ * q0_.conj()) ** 0.3 * q0_)
     rep.close("slerp(h) = (q1 q0*)^h q0, the lecture's power form", float(slerp(r_start, r_end, 0.3).distance(power)), 8 * EPS)
 
+    _trajectories(rep)
+    if figures_dir is not None:
+        _figures(rep, figures_dir)
+
     print(file=rep.out)
     if rep.failed:
         print(f"{len(rep.failed)} claim(s) FAILED: " + "; ".join(rep.failed), file=rep.out)
     else:
         print("Every claim of the lecture holds, to rounding.", file=rep.out)
     return len(rep.failed)
+
+
+def _one_sided_jumps(interp, order):
+    """max over the interior knots of |value just left − value at the knot|, relative to the
+    largest value on the curve (the call at a knot gives the segment that starts there)."""
+    knots = interp.times[1:-1]
+    left, right = interp(np.nextafter(knots, -np.inf), order), interp(knots, order)
+    grid = np.linspace(interp.times[0], interp.times[-1], 2001)
+    scale = float(np.max(np.linalg.norm(interp(grid, order), axis=-1)))
+    return float(np.max(np.linalg.norm(left - right, axis=-1))) / (scale if scale > 0 else 1.0)
+
+
+def _trajectories(rep: Report) -> None:
+    from .plot import default_keys
+
+    times, keys = default_keys()
+    rep.section("Trajectories through keyframes: Slerp (C0), Squad (C1), RotationSpline (C2)")
+    rep.say(f"{len(times)} keys at t = {', '.join(f'{t:g}' for t in times)} s; interp(t, order=0|1|2):")
+    rep.say("rotations, angular velocity ω (rad/s), angular acceleration (rad/s²), world frame")
+    interps = {"Slerp": Slerp(times, keys), "Squad": Squad(times, keys), "RotationSpline": RotationSpline(times, keys)}
+    for name, it in interps.items():
+        rep.close(f"{name}: the keys are reproduced", float(np.max(it(times).distance(keys))), 1e-15)
+    sl = interps["Slerp"]
+    worst = 0.0
+    for a, b in zip(times[:-1], times[1:]):
+        t = np.linspace(a, b, 101)
+        r = sl(t)
+        steps = r[1:].distance(r[:-1])
+        worst = max(worst, float(np.max(np.abs(steps - steps.mean()))) / float(steps.mean()))
+    rep.close("Slerp: constant rate on each segment (spread of the step angles, relative)", worst, 1e-9)
+    rep.say(f"{'':>16} | {'jump of ω':>11} | {'jump of dω/dt':>13}   (at the knots, relative to the max)")
+    jumps = {name: (_one_sided_jumps(it, 1), _one_sided_jumps(it, 2)) for name, it in interps.items()}
+    for name, (j1, j2) in jumps.items():
+        rep.say(f"{name:>16} | {j1:11.1e} | {j2:13.1e}")
+    rep.check("Slerp: ω jumps at the knots (C0 only)", jumps["Slerp"][0] > 1e-3)
+    rep.check("Squad: ω continuous, dω/dt jumps (C1)", jumps["Squad"][0] <= 1e-6 and jumps["Squad"][1] > 1e-3,
+              f"{jumps['Squad'][0]:.1e}, {jumps['Squad'][1]:.1e}")
+    rep.check("RotationSpline: ω and dω/dt continuous at every knot (C2, jumps <= 1e-6)",
+              max(jumps["RotationSpline"]) <= 1e-6, f"{max(jumps['RotationSpline']):.1e}")
+    sp = interps["RotationSpline"]
+    rep.close("RotationSpline, natural ends: dω/dt = 0 at t0 and tn", float(np.max(np.abs(sp(times[[0, -1]], 2)))), 1e-12)
+
+    rep.section("Angular velocity from samples, and integrating it back: q' = ½ ω q")
+    t = np.linspace(times[0], times[-1], 501)
+    est = angular_velocity(sp(t), t)
+    rep.close("angular_velocity (finite differences of Log) matches the spline's ω", float(np.max(np.abs(est - sp(t, 1)))), 1e-3)
+    grid = np.union1d(np.linspace(times[0], times[-1], 51), times)
+    back = integrate_angular_velocity(lambda s: sp(s, 1), grid, initial=keys[0], max_step=0.005)
+    rep.close("integrating the spline's ω (a callable, Magnus 4) gives the spline back (rad)",
+              float(np.max(back.distance(sp(grid)))), 1e-8)
+    omega = lambda s: np.array([np.cos(2 * s), np.sin(3 * s), 0.5 + 0.3 * s])  # noqa: E731
+    ref = integrate_angular_velocity(omega, [0.0, 2.0], max_step=2.0 / 4096)[1]
+    errs = [float(integrate_angular_velocity(omega, np.linspace(0, 2, n + 1))[-1].distance(ref)) for n in (8, 16, 32, 64)]
+    rep.say("ω(t) = (cos 2t, sin 3t, 0.5 + 0.3t) over [0, 2]; error at t = 2 against n steps:")
+    for n, e in zip((8, 16, 32, 64), errs):
+        rep.say(f"n = {n:3d}: {e:.2e} rad")
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    rep.check("Magnus: convergence order 4", bool(np.all(np.abs(orders - 4) < 0.4)), "orders " + ", ".join(f"{o:.2f}" for o in orders))
+    w = np.tile([0.0, 0.0, 2.0], (3, 1))
+    exact = integrate_angular_velocity(w, [0.0, 0.5, 1.5])
+    rep.close("samples (piecewise constant): the exact exponential, 2 rad/s for 1.5 s = 3 rad",
+              float(exact[2].distance(Rotation.from_rotvec([0.0, 0.0, 3.0]))), 4 * EPS)
+    phi = np.array([0.3, -1.2, 2.0])
+    rep.close("so3: J_l(φ) J_l(φ)⁻¹ = I", float(np.max(np.abs(so3.left_jacobian(phi) @ so3.left_jacobian_inv(phi) - np.eye(3)))), 8 * EPS)
+    rep.close("so3: J_r(φ) = J_l(φ)ᵀ", float(np.max(np.abs(so3.right_jacobian(phi) - so3.left_jacobian(phi).T))), 4 * EPS)
+
+
+def _figures(rep: Report, directory) -> None:
+    from . import plot
+
+    rep.section("Figures")
+    if not plot.available():
+        rep.say("matplotlib is not installed: the figures are skipped (pip install 'quatkit[plot]')")
+        return
+    for path in plot.write_figures(directory):
+        rep.say(f"wrote {path.resolve()}")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,190 @@
+"""The lecture's figures, drawn with matplotlib (the optional extra: ``pip install 'quatkit[plot]'``).
+
+* :func:`lerp_vs_slerp`: the angular speed against ``h`` of Lerp and Slerp between two
+  rotations. Slerp's is constant; Lerp's is not (fast in the middle).
+* :func:`trajectories`: the path of a body axis on the unit sphere for ``Slerp``, ``Squad``
+  and ``RotationSpline`` through the same keys, beside their angular speeds against time
+  (Slerp's jumps at the keys, Squad's is continuous, the spline's is smooth).
+* :func:`write_figures`: both, as PNG files in a directory (each written atomically).
+
+Every number comes from quatkit calls (``lerp``, ``slerp``, ``angular_velocity``, the
+interpolators and ``Rotation.apply``); matplotlib only draws. It is imported when a figure
+is drawn, not with this module, and with the non-interactive Agg canvas: nothing here
+changes pyplot's backend or opens a window.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import tempfile
+from typing import Any
+
+import numpy as np
+
+from . import Rotation, RotationSpline, Slerp, Squad, angular_velocity, lerp, slerp
+
+__all__ = ["available", "lerp_vs_slerp", "trajectories", "save", "write_figures", "FIGURES"]
+
+#: The files :func:`write_figures` writes.
+FIGURES = ("lerp_vs_slerp.png", "trajectories.png")
+
+_MISSING = ("quatkit.plot needs matplotlib (>= 3.7), the optional extra 'plot': "
+            "pip install 'quatkit[plot]'  (or: pip install matplotlib)")
+
+
+def _mpl() -> Any:
+    try:
+        import matplotlib
+        from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: F401
+        from matplotlib.figure import Figure  # noqa: F401
+    except ImportError as e:
+        raise ImportError(_MISSING) from e
+    return matplotlib
+
+
+def available() -> bool:
+    """Whether matplotlib can be imported (the figures can be drawn)."""
+    try:
+        _mpl()
+    except ImportError:
+        return False
+    return True
+
+
+def _figure(**kw: Any) -> Any:
+    _mpl()
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(**kw)
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _default_pair() -> tuple[Rotation, Rotation]:
+    return Rotation.identity(), Rotation.from_axis_angle([0.0, 0.0, 1.0], np.radians(160.0))
+
+
+def lerp_vs_slerp(r0: Rotation | None = None, r1: Rotation | None = None, *, n: int = 401) -> Any:
+    """The angular speed ``‖ω(h)‖`` (rad per unit ``h``) of ``lerp(r0, r1, h)`` and
+    ``slerp(r0, r1, h)`` for ``h ∈ [0, 1]``, measured with ``quatkit.angular_velocity`` on
+    ``n`` samples. Default: from the identity to 160° about z. Returns a matplotlib
+    ``Figure`` (Agg canvas)."""
+    if r0 is None or r1 is None:
+        r0, r1 = _default_pair()
+    h = np.linspace(0.0, 1.0, n)
+    speed_l = np.linalg.norm(angular_velocity(lerp(r0, r1, h), h), axis=-1)
+    speed_s = np.linalg.norm(angular_velocity(slerp(r0, r1, h), h), axis=-1)
+    angle = float(r0.distance(r1))
+    fig = _figure(figsize=(6.4, 4.0), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot(h, speed_l, color="tab:red", lw=2, label="Lerp: normalize((1−h) q₀ + h q₁)")
+    ax.plot(h, speed_s, color="tab:blue", lw=2, label="Slerp: (q₁ q₀*)ʰ q₀")
+    ax.axhline(angle, color="0.5", lw=0.8, ls="--")
+    ax.text(0.5, 0.97 * angle, f"the mean: total angle {np.degrees(angle):.0f}° = {angle:.3f} rad", va="top", ha="center",
+            color="0.35", fontsize=8)
+    ax.set_xlabel("h")
+    ax.set_ylabel("angular speed ‖ω‖ (rad per unit h)")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1.1 * max(speed_l.max(), speed_s.max()))
+    ax.set_title(f"Lerp vs Slerp over {np.degrees(angle):.0f}°: Lerp's speed varies "
+                 f"{speed_l.max() / speed_l.min():.1f}×, Slerp's is constant", fontsize=10)
+    ax.legend(loc="lower center", fontsize=9)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def default_keys() -> tuple[np.ndarray, Rotation]:
+    """The keyframes of :func:`trajectories`: six rotations at uneven times."""
+    times = np.array([0.0, 1.0, 1.6, 3.0, 3.6, 5.0])
+    rotvecs = np.array([[0.0, 0.0, 0.0], [0.0, -0.5, 0.9], [0.4, -1.0, 1.3], [0.3, 0.2, 2.4],
+                        [-0.5, 0.9, 1.6], [0.2, 0.8, 0.2]])
+    return times, Rotation.from_rotvec(rotvecs)
+
+
+def trajectories(times: Any = None, rotations: Rotation | None = None, *, axis: Any = (1.0, 0.0, 0.0),
+                 n: int = 600) -> Any:
+    """Left: the path on the unit sphere of the body axis ``axis`` (``interp(t).apply(axis)``)
+    for ``Slerp``, ``Squad`` and ``RotationSpline`` through the keys (default
+    :func:`default_keys`), keys marked. Right: their angular speeds ``‖interp(t, 1)‖``.
+    Returns a matplotlib ``Figure`` (Agg canvas)."""
+    if times is None or rotations is None:
+        times, rotations = default_keys()
+    times = np.asarray(times, dtype=np.float64)
+    axis = np.asarray(axis, dtype=np.float64)
+    axis = axis / np.linalg.norm(axis)
+    t = np.linspace(times[0], times[-1], n)
+    curves = [("Slerp (C⁰)", Slerp(times, rotations), "tab:orange"),
+              ("Squad (C¹)", Squad(times, rotations), "tab:green"),
+              ("RotationSpline (C²)", RotationSpline(times, rotations), "tab:blue")]
+    _mpl()
+    import mpl_toolkits.mplot3d  # noqa: F401  (registers the 3d projection)
+
+    fig = _figure(figsize=(11.0, 4.8), layout="constrained")
+    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 25), np.linspace(0, np.pi, 13))
+    ax3.plot_wireframe(np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v), color="0.88", lw=0.4)
+    for label, interp, color in curves:
+        p = interp(t).apply(axis)
+        ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=color, lw=2, label=label)
+    k = rotations.apply(axis)
+    ax3.scatter(k[:, 0], k[:, 1], k[:, 2], color="k", s=25, depthshade=False, label="keys", zorder=5)
+    ax3.set_box_aspect((1, 1, 1))
+    ax3.set_xlim(-1, 1)
+    ax3.set_ylim(-1, 1)
+    ax3.set_zlim(-1, 1)
+    for set_ticks in (ax3.set_xticks, ax3.set_yticks, ax3.set_zticks):
+        set_ticks([-1, 0, 1])
+    ax3.set_xlabel("x")
+    ax3.set_ylabel("y")
+    ax3.set_zlabel("z")
+    ax3.view_init(elev=25, azim=35)
+    name = "[" + ", ".join(f"{c:g}" for c in np.round(axis, 3)) + "]"
+    ax3.set_title(f"the body axis {name} on the unit sphere", fontsize=10)
+    ax3.legend(loc="upper left", fontsize=8)
+
+    ax = fig.add_subplot(1, 2, 2)
+    for label, interp, color in curves:
+        ax.plot(t, np.linalg.norm(interp(t, 1), axis=-1), color=color, lw=2, label=label)
+    for tk in times:
+        ax.axvline(tk, color="0.8", lw=0.8, zorder=0)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("angular speed ‖ω‖ (rad/s)")
+    ax.set_xlim(times[0], times[-1])
+    ax.set_ylim(bottom=0)
+    ax.set_title("angular speed: jumps (Slerp), kinks (Squad), smooth (spline)", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return fig
+
+
+def save(fig: Any, path: str | os.PathLike[str], *, dpi: int = 100) -> pathlib.Path:
+    """Writes ``fig`` as a PNG to ``path`` atomically: to a temporary file in the same
+    directory, then ``os.replace`` (a reader never sees a partial file). Returns the path."""
+    path = pathlib.Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format="png", dpi=dpi)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; a figure is not
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    return path
+
+
+def write_figures(directory: str | os.PathLike[str] = "quatkit-figures") -> list[pathlib.Path]:
+    """Draws :func:`lerp_vs_slerp` and :func:`trajectories` and writes them to ``directory``
+    (created if needed) as the :data:`FIGURES`. Returns the paths. ``ImportError`` naming the
+    ``plot`` extra when matplotlib is missing."""
+    _mpl()
+    d = pathlib.Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    return [save(lerp_vs_slerp(), d / FIGURES[0]), save(trajectories(), d / FIGURES[1])]

@@ -1,0 +1,115 @@
+"""quatkit.plot and the demo's figures: PNG files are written (atomically), non-empty and
+valid; a missing matplotlib gives a clear ImportError, and the demo skips the figures."""
+
+import io
+import os
+import subprocess
+import sys
+
+import pytest
+
+import quatkit
+from quatkit import demo, plot
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+needs_mpl = pytest.mark.skipif(not plot.available(), reason="matplotlib is not installed (the 'plot' extra)")
+
+
+def check_png(path):
+    data = path.read_bytes()
+    assert data[:8] == PNG, path
+    assert len(data) > 5000, (path, len(data))
+    assert b"IEND" in data[-16:]
+
+
+@needs_mpl
+def test_write_figures(tmp_path):
+    out = tmp_path / "new" / "dir"
+    paths = plot.write_figures(out)
+    assert [p.name for p in paths] == list(plot.FIGURES)
+    for p in paths:
+        check_png(p)
+        assert p.stat().st_size < 400_000
+    # nothing else left behind (no temporary files); rewriting replaces
+    assert sorted(os.listdir(out)) == sorted(plot.FIGURES)
+    plot.write_figures(out)
+    assert sorted(os.listdir(out)) == sorted(plot.FIGURES)
+
+
+@needs_mpl
+def test_figures_are_figures():
+    fig = plot.lerp_vs_slerp()
+    ax = fig.axes[0]
+    lerp_line, slerp_line = ax.lines[0], ax.lines[1]
+    s = slerp_line.get_ydata()
+    assert s.max() - s.min() < 1e-9  # Slerp's speed is flat
+    ll = lerp_line.get_ydata()
+    assert ll.max() / ll.min() > 1.5  # Lerp's is not
+    fig2 = plot.trajectories()
+    assert len(fig2.axes) == 2
+    # the body-axis paths lie on the unit sphere
+    import numpy as np
+
+    for line in fig2.axes[0].lines:
+        x, y, z = line.get_data_3d()
+        assert np.allclose(x**2 + y**2 + z**2, 1.0)
+
+
+@needs_mpl
+def test_save_failure_leaves_nothing(tmp_path):
+    class Broken:
+        def savefig(self, f, **kw):
+            f.write(b"partial")
+            raise RuntimeError("disk full")
+
+    with pytest.raises(RuntimeError):
+        plot.save(Broken(), tmp_path / "x.png")
+    assert os.listdir(tmp_path) == []
+
+
+def test_missing_matplotlib(monkeypatch, tmp_path):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib -> ImportError
+    assert not plot.available()
+    with pytest.raises(ImportError, match=r"quatkit\[plot\]"):
+        plot.lerp_vs_slerp()
+    out = io.StringIO()
+    assert demo.run(out, figures_dir=tmp_path / "figs") == 0
+    assert "matplotlib is not installed" in out.getvalue()
+    assert not (tmp_path / "figs").exists()
+
+
+@needs_mpl
+def test_cli_demo_writes_figures(tmp_path):
+    out = tmp_path / "figs"
+    r = subprocess.run([sys.executable, "-m", "quatkit", "demo", "--out", str(out)], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    for name in plot.FIGURES:
+        check_png(out / name)
+        assert f"wrote {(out / name).resolve()}" in r.stdout
+    assert "Every claim of the lecture holds" in r.stdout
+
+
+@needs_mpl
+def test_cli_default_directory(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "quatkit", "demo"], capture_output=True, text=True, cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    for name in plot.FIGURES:
+        check_png(tmp_path / "quatkit-figures" / name)
+
+
+def test_cli_no_figures(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "quatkit", "demo", "--no-figures"], capture_output=True, text=True,
+                       cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert not (tmp_path / "quatkit-figures").exists()
+    assert "Trajectories through keyframes" in r.stdout
+
+
+def test_plot_module_imports_without_drawing():
+    # importing quatkit (and quatkit.plot) does not import matplotlib
+    code = "import sys, quatkit, quatkit.plot; print('matplotlib' in sys.modules)"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "False"
+    assert quatkit.plot is plot
