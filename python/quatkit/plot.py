@@ -24,7 +24,7 @@ import numpy as np
 
 from . import Rotation, RotationSpline, Slerp, Squad, angular_velocity, lerp, slerp
 
-__all__ = ["available", "lerp_vs_slerp", "trajectories", "save", "write_figures", "FIGURES"]
+__all__ = ["available", "lerp_vs_slerp", "default_keys", "trajectories", "save", "write_figures", "FIGURES"]
 
 #: The files :func:`write_figures` writes.
 FIGURES = ("lerp_vs_slerp.png", "trajectories.png")
