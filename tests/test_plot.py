@@ -113,3 +113,15 @@ def test_plot_module_imports_without_drawing():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert r.stdout.strip() == "False"
     assert quatkit.plot is plot
+
+
+def test_console_script():
+    import pathlib
+    import shutil
+
+    exe = pathlib.Path(sys.executable).parent / "quatkit"
+    exe = str(exe) if exe.exists() else shutil.which("quatkit")
+    if exe is None:
+        pytest.skip("the quatkit console script is not installed")
+    r = subprocess.run([exe, "demo", "--help"], capture_output=True, text=True, check=True)
+    assert "--out DIR" in r.stdout and "--no-figures" in r.stdout
