@@ -5,7 +5,9 @@
 //! Attitude Determination and Control*, §5.5): the loss is `Σ wᵢ(|aᵢ|² + |bᵢ|²) − 2 tr(Rᵀ B)`
 //! with `B = Σ wᵢ aᵢ bᵢᵀ`, and `tr(R(q)ᵀ B) = qᵀ K q` for Davenport's symmetric 4×4 `K`, so the
 //! optimum is the top eigenvector of `K` — always a proper rotation (det +1), mirrored data
-//! included, and exact for 180° rotations (no Cayley/Gibbs singularity).
+//! included, and exact for 180° rotations (no Cayley/Gibbs singularity). Two Gauss–Newton
+//! steps on the loss then polish it to the accuracy the data allow (the eigenvector alone
+//! loses digits as `λ1 − λ2` shrinks, for nearly collinear vectors).
 
 use crate::error::{check_finite, Error};
 use crate::linalg::{davenport_matrix, top_eigenvector};
@@ -61,7 +63,11 @@ impl<T: Real> Rotation<T> {
             }
             let hint = "the vectors do not determine the rotation (are they all parallel?)";
             let (v, _, _) = top_eigenvector(davenport_matrix(m), WHAT, hint)?;
-            let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
+            let r64 = Rotation::from_quaternion_unchecked(Quaternion::from_array(v).normalize_unchecked());
+            let pairs: Vec<(f64, [f64; 3], [f64; 3])> =
+                used.iter().map(|&n| (weight(n).as_f64(), a[n].map(<T as Real>::as_f64), b[n].map(<T as Real>::as_f64))).collect();
+            let q = refine(r64, &pairs).to_array();
+            let q = Quaternion::new(T::lit(q[0]), T::lit(q[1]), T::lit(q[2]), T::lit(q[3]));
             Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical()
         };
         let sum: f64 = (0..a.len())
@@ -72,6 +78,50 @@ impl<T: Real> Rotation<T> {
             .sum();
         Ok((r, T::lit(sum.sqrt())))
     }
+}
+
+/// `Σ wᵢ |aᵢ − R bᵢ|²`.
+fn loss(r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> f64 {
+    pairs
+        .iter()
+        .map(|&(w, a, b)| {
+            let d = vec3::add(a, vec3::scale(r.apply(b), -1.0));
+            w * vec3::dot(d, d)
+        })
+        .sum()
+}
+
+/// Gauss–Newton steps on the loss itself, from the q-method's answer. The eigenvector of `K`
+/// is accurate to `ε‖K‖/(λ1 − λ2)`, which for nearly collinear vectors is well above what the
+/// data determine; a step `R ← Exp(δ) R` with `(Σ wᵢ(|cᵢ|² I − cᵢcᵢᵀ)) δ = Σ wᵢ cᵢ × (aᵢ − cᵢ)`,
+/// `cᵢ = R bᵢ`, works from the residuals and recovers the digits. A step is kept only if it
+/// lowers the loss.
+fn refine(mut r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> Rotation<f64> {
+    use nalgebra::{Matrix3, Vector3};
+    let mut best = loss(r, pairs);
+    for _ in 0..2 {
+        let mut h = Matrix3::<f64>::zeros();
+        let mut g = Vector3::<f64>::zeros();
+        for &(w, a, b) in pairs {
+            let c = r.apply(b);
+            let cv = Vector3::from(c);
+            h += (Matrix3::identity() * cv.norm_squared() - cv * cv.transpose()) * w;
+            g += Vector3::from(vec3::cross(c, vec3::add(a, vec3::scale(c, -1.0)))) * w;
+        }
+        let Some(delta) = h.lu().solve(&g) else { break };
+        if !delta.iter().all(|x| x.is_finite()) {
+            break;
+        }
+        let candidate = (Rotation::from_rotvec_unchecked([delta[0], delta[1], delta[2]]) * r).renormalize();
+        let l = loss(candidate, pairs);
+        if l < best {
+            best = l;
+            r = candidate;
+        } else {
+            break;
+        }
+    }
+    r
 }
 
 #[cfg(test)]
