@@ -504,9 +504,9 @@ def test_align_vectors_against_mpmath(vectors):
         scale = math.sqrt(np.sum(ww * np.sum(b * b, axis=-1)))
         worst_rssd = max(worst_rssd, abs((rssd - rssd_ref) - rssd_lo) / scale)
     print(f"\nalign_vectors vs mpmath: rotation {worst:.2e} rad (noise-free N>=3: {worst_spread:.2e}), rssd {worst_rssd:.2e} rel")
-    assert worst <= 5e-14
+    assert worst <= 5e-15
     assert worst_spread <= 2e-15
-    assert worst_rssd <= 5e-14
+    assert worst_rssd <= 2e-15
 
 
 def test_align_vectors_proper_on_mirrored_data(vectors):
@@ -516,12 +516,13 @@ def test_align_vectors_proper_on_mirrored_data(vectors):
             r, rssd = Rotation.align_vectors(a, b, w)
             assert abs(np.linalg.det(r.as_matrix()) - 1) <= 1e-15
             assert rssd > 0
-            assert rotation_error(r.as_quat(), q, lo) <= 5e-14
+            assert rotation_error(r.as_quat(), q, lo) <= 5e-15
 
 
 def test_align_vectors_side_by_side_with_scipy(vectors):
-    """The same 300 sets through scipy: quatkit's rotation is never worse than scipy's
-    (beyond 5e-14 rad), and its rssd is accurate where scipy's cancels: scipy takes the root
+    """The same 300 sets through scipy: quatkit's worst rotation error is below scipy's and no
+    set is worse than scipy's beyond rounding (4e-15 rad), and its rssd is accurate where
+    scipy's cancels: scipy takes the root
     of Σw(|a|² + |b|²) − 2λ, which loses everything when the fit is nearly exact."""
     S = scipy_rotation()
     noisy = subset_mask(vectors, "align", "noisy")
@@ -534,7 +535,7 @@ def test_align_vectors_side_by_side_with_scipy(vectors):
         x, y, z, ww = s.as_quat()
         e_q, e_s = rotation_error(r.as_quat(), q, lo), rotation_error([ww, x, y, z], q, lo)
         worst_q, worst_s = max(worst_q, e_q), max(worst_s, e_s)
-        assert e_q <= max(5e-14, e_s), i
+        assert e_q <= max(4e-15, e_s), i
         ww_ = np.ones(len(b)) if w is None else w
         scale = math.sqrt(np.sum(ww_ * np.sum(b * b, axis=-1)))
         rssd_q = max(rssd_q, abs((rssd - rssd_ref) - rssd_lo) / scale)
@@ -543,7 +544,8 @@ def test_align_vectors_side_by_side_with_scipy(vectors):
             assert abs(rssd - s_rssd) <= 1e-6 * rssd_ref, i
     print(f"\nalign_vectors vs mpmath, 300 sets: rotation quatkit {worst_q:.2e} rad, scipy {worst_s:.2e} rad; "
           f"rssd (relative to sqrt(sum w|b|^2)) quatkit {rssd_q:.2e}, scipy {rssd_s:.2e}")
-    assert rssd_q <= 5e-14 and rssd_q <= rssd_s
+    assert rssd_q <= 2e-15 and rssd_q <= rssd_s
+    assert worst_q <= worst_s
 
 
 def test_align_vectors_shapes_and_errors(rng):
