@@ -181,3 +181,12 @@ class TestValues:
         np.testing.assert_array_equal(Quaternion(b).components, b)
         c = np.arange(1.0, 13.0).reshape(4, 3).astype(">f8")  # non-native byte order
         np.testing.assert_array_equal(Rotation.identity().apply(c), c)
+
+
+def test_random_takes_numpy_integer_seeds():
+    # np.int64 seeds are common (from np.arange, a config array): the same as the Python int
+    a = Rotation.random(4, rng=np.int64(5))
+    b = Rotation.random(4, rng=5)
+    assert np.array_equal(a.as_quat(), b.as_quat())
+    with pytest.raises(TypeError, match="rng"):
+        Rotation.random(rng=1.5)

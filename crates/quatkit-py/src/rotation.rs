@@ -98,7 +98,8 @@ fn seed_from(py: Python<'_>, rng: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
         }
         Some(r) if r.is_none() => seed_from(py, None),
         Some(r) => {
-            if let Ok(n) = r.cast::<pyo3::types::PyInt>() {
+            // Python ints and anything with __index__ (NumPy integers), reduced mod 2^64
+            if let Ok(n) = py.import("operator")?.getattr("index")?.call1((r,)) {
                 let mask = py.eval(c"(1 << 64) - 1", None, None)?;
                 return n.call_method1("__and__", (mask,))?.extract::<u64>();
             }
