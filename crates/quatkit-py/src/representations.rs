@@ -66,28 +66,7 @@ fn permuted<E: Copy>(data: &[E], shape: &[usize], perm: &[usize]) -> Vec<E> {
     }
     let out_shape: Vec<usize> = perm.iter().map(|&p| shape[p]).collect();
     let stride: Vec<usize> = perm.iter().map(|&p| src_stride[p]).collect();
-    let total: usize = shape.iter().product();
-    let mut res = Vec::with_capacity(total);
-    if total == 0 {
-        return res;
-    }
-    let mut idx = vec![0usize; nd];
-    let mut off = 0usize;
-    for _ in 0..total {
-        res.push(data[off]);
-        let mut d = nd;
-        while d > 0 {
-            d -= 1;
-            idx[d] += 1;
-            off += stride[d];
-            if idx[d] < out_shape[d] {
-                break;
-            }
-            off -= stride[d] * idx[d];
-            idx[d] = 0;
-        }
-    }
-    res
+    gather_strided(data, &out_shape, &stride)
 }
 
 /// The reduced axes of `mean(axis=...)`, normalised to `0..ndim`, sorted, no repeats.

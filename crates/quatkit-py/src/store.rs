@@ -523,10 +523,17 @@ pub fn expand<'a, E: Copy>(data: &'a [E], shape: &[usize], out: &[usize]) -> Cow
         istr[pad + d] = if shape[d] == 1 { 0 } else { s };
         s *= shape[d];
     }
-    let total: usize = out.iter().product();
+    Cow::Owned(gather_strided(data, out, &istr))
+}
+
+/// The elements `data[Σ idx[d]·stride[d]]` for every multi-index `idx` of `out_shape`, in C
+/// order: broadcasting (stride 0) and transposition (permuted strides) in one loop.
+pub fn gather_strided<E: Copy>(data: &[E], out_shape: &[usize], stride: &[usize]) -> Vec<E> {
+    let nd = out_shape.len();
+    let total: usize = out_shape.iter().product();
     let mut res = Vec::with_capacity(total);
     if total == 0 {
-        return Cow::Owned(res);
+        return res;
     }
     let mut idx = vec![0usize; nd];
     let mut off = 0usize;
@@ -536,15 +543,15 @@ pub fn expand<'a, E: Copy>(data: &'a [E], shape: &[usize], out: &[usize]) -> Cow
         while d > 0 {
             d -= 1;
             idx[d] += 1;
-            off += istr[d];
-            if idx[d] < out[d] {
+            off += stride[d];
+            if idx[d] < out_shape[d] {
                 break;
             }
-            off -= istr[d] * idx[d];
+            off -= stride[d] * idx[d];
             idx[d] = 0;
         }
     }
-    Cow::Owned(res)
+    res
 }
 
 // ---------------------------------------------------------------------------------------
