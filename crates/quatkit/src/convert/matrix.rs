@@ -90,12 +90,14 @@ impl<T: Real> Rotation<T> {
                 best = i;
             }
         }
-        // Row `best` of 4 q qᵀ, written with matrix entries only.
+        // Row `best` of 4 q qᵀ, written with matrix entries only; its diagonal entry, a sum
+        // of four terms, is summed with compensation (Knuth's TwoSum) to half an ulp.
+        let (a, b, c) = (m[0][0], m[1][1], m[2][2]);
         let v = match best {
-            0 => [one + tr, m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]],
-            1 => [m[2][1] - m[1][2], one + m[0][0] - m[1][1] - m[2][2], m[0][1] + m[1][0], m[0][2] + m[2][0]],
-            2 => [m[0][2] - m[2][0], m[0][1] + m[1][0], one - m[0][0] + m[1][1] - m[2][2], m[1][2] + m[2][1]],
-            _ => [m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], one - m[0][0] - m[1][1] + m[2][2]],
+            0 => [sum4(one, a, b, c), m[2][1] - m[1][2], m[0][2] - m[2][0], m[1][0] - m[0][1]],
+            1 => [m[2][1] - m[1][2], sum4(one, a, -b, -c), m[0][1] + m[1][0], m[0][2] + m[2][0]],
+            2 => [m[0][2] - m[2][0], m[0][1] + m[1][0], sum4(one, -a, b, -c), m[1][2] + m[2][1]],
+            _ => [m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], sum4(one, -a, -b, c)],
         };
         let q = Quaternion::from_array(v);
         let n = q.norm();
@@ -134,6 +136,23 @@ impl<T: Real> Rotation<T> {
         let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
         Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical())
     }
+}
+
+/// `a + b` and its rounding error, exactly (Knuth's TwoSum).
+#[inline]
+fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `w + x + y + z` rounded once, to within about half an ulp (compensated summation).
+#[inline]
+fn sum4<T: Real>(w: T, x: T, y: T, z: T) -> T {
+    let (s1, e1) = two_sum(w, x);
+    let (s2, e2) = two_sum(s1, y);
+    let (s3, e3) = two_sum(s2, z);
+    s3 + (e1 + e2 + e3)
 }
 
 /// `det m`.
