@@ -115,6 +115,15 @@ fn try_for_each_index<O: Send>(out: &mut [O], body: impl Fn(usize, &mut O) -> Re
     }
 }
 
+/// `out[i] = f(i)?`, for outputs computed from their index (groups or runs of a flat input),
+/// reporting the first failing element (see [`Error::AtIndex`]).
+pub fn try_map_index<O: Send>(out: &mut [O], f: impl Fn(usize) -> Result<O, Error> + Sync) -> Result<(), Error> {
+    try_for_each_index(out, |i, o| {
+        *o = f(i)?;
+        Ok(())
+    })
+}
+
 /// `out[i] = f(a[i])?`, reporting the first failing element (see [`Error::AtIndex`]).
 pub fn try_map1<A, O>(
     a: (&'static str, &[A]),

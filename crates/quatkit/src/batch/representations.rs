@@ -2,7 +2,7 @@
 //! parameters, Gibbs vectors, shortest arcs, and the mean of groups of rotations.
 //! Conventions and errors as in the [parent module](super).
 
-use super::kernel::{map1, try_map1, try_map2};
+use super::kernel::{map1, try_map1, try_map2, try_map_index};
 use crate::convert::euler::EulerSequence;
 use crate::error::Error;
 use crate::quaternion::Quaternion;
@@ -25,8 +25,7 @@ pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: &mut [[T; 4]])
     if angles.len() != n * out.len() {
         return Err(Error::LengthMismatch { what: "Euler angles", expected: n * out.len(), found: angles.len() });
     }
-    let index: Vec<usize> = (0..out.len()).collect();
-    try_map1(("Euler angles", &index), out, |i| Ok(Rotation::from_euler_seq(seq, &angles[i * n..(i + 1) * n])?.to_array()))
+    try_map_index(out, |i| Ok(Rotation::from_euler_seq(seq, &angles[i * n..(i + 1) * n])?.to_array()))
 }
 
 /// `out[i]` = the Euler angles of `q[i]` for the 3-axis `seq` ([`Rotation::to_euler_seq`]).
@@ -106,8 +105,7 @@ pub fn mean<T: Real>(q: &[[T; 4]], weights: Option<&[T]>, out: &mut [[T; 4]]) ->
         }
     }
     let m = q.len() / out.len();
-    let groups: Vec<usize> = (0..out.len()).collect();
-    try_map1(("groups", &groups), out, |g| {
+    try_map_index(out, |g| {
         let rs: Vec<Rotation<T>> = q[g * m..(g + 1) * m].iter().map(|&q| rot(q)).collect();
         Ok(Rotation::mean(&rs, weights.map(|w| &w[g * m..(g + 1) * m]))?.to_array())
     })

@@ -183,7 +183,7 @@ impl<T: Real> Rotation<T> {
 /// Batch forms (conventions and errors as in [`crate::batch`]).
 pub mod batch {
     use super::DavenportAxes;
-    use crate::batch::kernel::{map1, try_map1};
+    use crate::batch::kernel::{map1, try_map_index};
     use crate::error::Error;
     use crate::quaternion::Quaternion;
     use crate::real::Real;
@@ -200,8 +200,7 @@ pub mod batch {
         if angles.len() != n * out.len() {
             return Err(Error::LengthMismatch { what: "Davenport angles", expected: n * out.len(), found: angles.len() });
         }
-        let index: Vec<usize> = (0..out.len()).collect();
-        try_map1(("Davenport angles", &index), out, |i| {
+        try_map_index(out, |i| {
             Ok(Rotation::from_davenport(axes, &angles[i * n..(i + 1) * n])?.to_array())
         })
     }
