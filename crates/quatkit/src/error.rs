@@ -132,6 +132,21 @@ pub enum Error {
         /// How far it got, why this may happen and what to do.
         hint: String,
     },
+    /// A buffer that could not be allocated (the size, in bytes, that was asked for).
+    #[error("out of memory: cannot allocate {bytes} bytes")]
+    OutOfMemory {
+        /// The size of the allocation that failed (saturated at `usize::MAX`).
+        bytes: usize,
+    },
+    /// Array shapes that are impossible: too many elements to count, too many dimensions,
+    /// or shapes that do not broadcast together.
+    #[error("{what}: {message}")]
+    Shape {
+        /// What was being computed.
+        what: &'static str,
+        /// What is wrong with the shapes.
+        message: String,
+    },
     /// An error at one element of a batch; the batch's output is unspecified.
     #[error("element {index}: {source}")]
     AtIndex {

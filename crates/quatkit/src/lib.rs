@@ -21,7 +21,7 @@
 //! | [`interp`] | Lerp, Nlerp, Slerp |
 //! | [`so3`] | hat/vee, the left and right Jacobians of `Exp` and their inverses |
 //! | [`trajectory`] | keyframe Slerp, Squad and C² rotation splines; angular velocity from samples; integration of angular velocity |
-//! | [`batch`] | the same over slices, in parallel for large inputs |
+//! | [`batch`] | the same over slices, in parallel for large inputs, written to any [`batch::Output`] (a buffer, or a new `Vec` without zero fill); N-D shapes and broadcasting in [`batch::shape`] |
 //!
 //! ```
 //! use quatkit::{Quaternion, Rotation};
@@ -33,6 +33,7 @@
 //! # Ok::<(), quatkit::Error>(())
 //! ```
 
+#![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod batch;

@@ -460,6 +460,7 @@ pub(crate) fn mat_inverse<T: Real>(m: Matrix3<T>) -> Option<Matrix3<T>> {
 pub mod batch {
     use super::*;
     use crate::batch::kernel::try_map1;
+    use crate::batch::Output;
     use crate::error::{check_finite, Error};
 
     /// `out[i] = J_l(phi[i])` ([`super::left_jacobian`]).
@@ -474,7 +475,7 @@ pub mod batch {
     /// assert_eq!(out[0][1][1], 1.0);
     /// # Ok::<(), quatkit::Error>(())
     /// ```
-    pub fn left_jacobian<T: Real>(phi: &[[T; 3]], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+    pub fn left_jacobian<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("left_jacobian", &p)?;
             Ok(super::left_jacobian(p))
@@ -491,7 +492,7 @@ pub mod batch {
     /// let err = quatkit::so3::batch::right_jacobian(&[[f64::NAN, 0.0, 0.0]], &mut out).unwrap_err();
     /// assert_eq!(err.index(), Some(0));
     /// ```
-    pub fn right_jacobian<T: Real>(phi: &[[T; 3]], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+    pub fn right_jacobian<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("right_jacobian", &p)?;
             Ok(super::right_jacobian(p))
@@ -509,7 +510,7 @@ pub mod batch {
     /// assert_eq!(out[0], out[1]);
     /// # Ok::<(), quatkit::Error>(())
     /// ```
-    pub fn left_jacobian_inv<T: Real>(phi: &[[T; 3]], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+    pub fn left_jacobian_inv<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("left_jacobian_inv", &p)?;
             Ok(super::left_jacobian_inv(p))
@@ -526,7 +527,7 @@ pub mod batch {
     /// let err = quatkit::so3::batch::right_jacobian_inv(&[[0.0; 3]; 2], &mut out).unwrap_err();
     /// assert!(matches!(err, quatkit::Error::LengthMismatch { expected: 3, found: 2, .. }));
     /// ```
-    pub fn right_jacobian_inv<T: Real>(phi: &[[T; 3]], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+    pub fn right_jacobian_inv<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("right_jacobian_inv", &p)?;
             Ok(super::right_jacobian_inv(p))

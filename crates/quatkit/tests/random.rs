@@ -71,19 +71,22 @@ fn batch_random_is_reproducible_and_independent_of_threads() {
     let n = batch::PARALLEL_THRESHOLD + 5000; // the parallel path
     let mut a = vec![[0.0f64; 4]; n];
     let mut b = vec![[0.0f64; 4]; n];
-    batch::random(&mut a, 99);
-    batch::random(&mut b, 99);
+    batch::random(&mut a, 99).unwrap();
+    batch::random(&mut b, 99).unwrap();
     assert_eq!(a, b);
     let mut small = vec![[0.0f64; 4]; 5000]; // the serial path gives the same prefix
-    batch::random(&mut small, 99);
+    batch::random(&mut small, 99).unwrap();
     assert_eq!(&a[..5000], &small[..]);
-    batch::random(&mut b, 100);
+    let mut fresh = Vec::new(); // a new buffer (rayon splits the work its own way) agrees
+    batch::random(batch::Append::new(&mut fresh, n), 99).unwrap();
+    assert_eq!(a, fresh);
+    batch::random(&mut b, 100).unwrap();
     assert_ne!(a, b);
     let d = ks(a.iter().map(|q| Rotation::from_quaternion_unchecked(q.to_owned().into()).angle()).collect(), |t| {
         (t - t.sin()) / PI
     });
     assert!(d < 1.949 / (n as f64).sqrt());
     let mut f = vec![[0.0f32; 4]; 1000];
-    batch::random(&mut f, 1);
+    batch::random(&mut f, 1).unwrap();
     assert!(f.iter().all(|q| (q.iter().map(|x| x * x).sum::<f32>() - 1.0).abs() < 1e-6));
 }

@@ -13,7 +13,7 @@ const EPS: f64 = f64::EPSILON;
 /// A reference case: `φ` and, for `J_l, J_r, J_l⁻¹, J_r⁻¹`, the entries and the entries'
 /// term magnitudes `|δᵢⱼ| + |s Φᵢⱼ| + |t Φ²ᵢⱼ|` (row-major).
 type Case = ([f64; 3], [([f64; 9], [f64; 9]); 4]);
-type Batch = fn(&[[f64; 3]], &mut [Matrix3<f64>]) -> Result<(), quatkit::Error>;
+type Batch = &'static dyn Fn(&[[f64; 3]], &mut Vec<Matrix3<f64>>) -> Result<(), quatkit::Error>;
 type Scalar = fn([f64; 3]) -> Matrix3<f64>;
 
 fn flat(m: Matrix3<f64>) -> [f64; 9] {
@@ -212,10 +212,10 @@ fn hat_vee_and_batches() {
     let phis = cases();
     let mut out = vec![[[0.0; 3]; 3]; phis.len()];
     let pairs: [(Batch, Scalar); 4] = [
-        (so3::batch::left_jacobian, so3::left_jacobian),
-        (so3::batch::right_jacobian, so3::right_jacobian),
-        (so3::batch::left_jacobian_inv, so3::left_jacobian_inv),
-        (so3::batch::right_jacobian_inv, so3::right_jacobian_inv),
+        (&|p, o| so3::batch::left_jacobian(p, o), so3::left_jacobian),
+        (&|p, o| so3::batch::right_jacobian(p, o), so3::right_jacobian),
+        (&|p, o| so3::batch::left_jacobian_inv(p, o), so3::left_jacobian_inv),
+        (&|p, o| so3::batch::right_jacobian_inv(p, o), so3::right_jacobian_inv),
     ];
     for (batch, scalar) in pairs {
         batch(&phis, &mut out).unwrap();

@@ -17,7 +17,8 @@
 //! assert_eq!(out, [[0.0, 0.0, 0.0, 1.0], [-1.0, 0.0, 0.0, 0.0]]); // ij = k, ii = -1
 //! ```
 
-use super::kernel::{map1, map2, map3, try_map1, try_map2};
+use super::kernel::{map1, map2, try_map1, try_map2, try_map3};
+use super::output::Output;
 use crate::error::Error;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -32,7 +33,7 @@ fn q<T: Real>(a: [T; 4]) -> Quaternion<T> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn add<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn add<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("b", b), out, |a, b| (q(a) + q(b)).to_array())
 }
 
@@ -40,7 +41,7 @@ pub fn add<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn sub<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn sub<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("b", b), out, |a, b| (q(a) - q(b)).to_array())
 }
 
@@ -48,7 +49,7 @@ pub fn sub<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn mul<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn mul<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("b", b), out, |a, b| (q(a) * q(b)).to_array())
 }
 
@@ -57,7 +58,7 @@ pub fn mul<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<()
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] for the first zero divisor (or
 /// [`Error::NonFinite`] for a non-finite one); [`Error::LengthMismatch`].
-pub fn div<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn div<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map2(("a", a), ("b", b), out, |a, b| Ok((q(a) * divisor(q(b))?).to_array()))
 }
 
@@ -72,7 +73,7 @@ fn divisor<T: Real>(b: Quaternion<T>) -> Result<Quaternion<T>, Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn add_real<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn add_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("s", s), out, |a, s| [a[0] + s, a[1], a[2], a[3]])
 }
 
@@ -80,7 +81,7 @@ pub fn add_real<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn sub_real<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn sub_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("s", s), out, |a, s| [a[0] - s, a[1], a[2], a[3]])
 }
 
@@ -88,7 +89,7 @@ pub fn sub_real<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn real_sub<T: Real>(s: &[T], a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn real_sub<T: Real>(s: &[T], a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("s", s), ("a", a), out, |s, a| [s - a[0], -a[1], -a[2], -a[3]])
 }
 
@@ -96,7 +97,7 @@ pub fn real_sub<T: Real>(s: &[T], a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn scale<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn scale<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("s", s), out, |a, s| (q(a) * s).to_array())
 }
 
@@ -105,7 +106,7 @@ pub fn scale<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<(), E
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::InvalidArgument`] where `s[i] = 0`, or
 /// [`Error::NonFinite`] where `s[i]` is NaN or infinite; [`Error::LengthMismatch`].
-pub fn div_real<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn div_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map2(("a", a), ("s", s), out, |a, s| {
         if !s.is_finite() {
             return Err(Error::NonFinite { what: "division", value: format!("{s:?}") });
@@ -122,7 +123,7 @@ pub fn div_real<T: Real>(a: &[[T; 4]], s: &[T], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] where `a[i] = 0`; [`Error::LengthMismatch`].
-pub fn real_div<T: Real>(s: &[T], a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn real_div<T: Real>(s: &[T], a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map2(("s", s), ("a", a), out, |s, a| Ok((divisor(q(a))? * s).to_array()))
 }
 
@@ -130,7 +131,7 @@ pub fn real_div<T: Real>(s: &[T], a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<()
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn neg<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn neg<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("a", a), out, |a| (-q(a)).to_array())
 }
 
@@ -138,7 +139,7 @@ pub fn neg<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn conj<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn conj<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("a", a), out, |a| q(a).conj().to_array())
 }
 
@@ -146,7 +147,7 @@ pub fn conj<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn norm<T: Real>(a: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+pub fn norm<T: Real>(a: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
     map1(("a", a), out, |a| q(a).norm())
 }
 
@@ -154,7 +155,7 @@ pub fn norm<T: Real>(a: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn dot<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+pub fn dot<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
     map2(("a", a), ("b", b), out, |a, b| q(a).dot(q(b)))
 }
 
@@ -163,7 +164,7 @@ pub fn dot<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: &mut [T]) -> Result<(), Err
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] / [`Error::NonFinite`];
 /// [`Error::LengthMismatch`].
-pub fn inverse<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn inverse<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("a", a), out, |a| Ok(q(a).inverse()?.to_array()))
 }
 
@@ -171,7 +172,7 @@ pub fn inverse<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn exp<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn exp<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("a", a), out, |a| q(a).exp().to_array())
 }
 
@@ -180,7 +181,7 @@ pub fn exp<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn ln<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn ln<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("a", a), out, |a| q(a).ln().to_array())
 }
 
@@ -188,7 +189,7 @@ pub fn ln<T: Real>(a: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn powf<T: Real>(a: &[[T; 4]], t: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn powf<T: Real>(a: &[[T; 4]], t: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("a", a), ("t", t), out, |a, t| q(a).powf(t).to_array())
 }
 
@@ -198,27 +199,11 @@ pub fn powf<T: Real>(a: &[[T; 4]], t: &[T], out: &mut [[T; 4]]) -> Result<(), Er
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] for the first element where `f = 0`
 /// (`q1 = −q0` at `h = 1/2`); [`Error::LengthMismatch`].
-pub fn lerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
-    let nan = [T::nan(); 4];
-    map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| {
+pub fn lerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
+    try_map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| {
         let (a, b) = (Rotation::from_quaternion_unchecked(q(a)), Rotation::from_quaternion_unchecked(q(b)));
-        a.lerp(b, h).map_or(nan, Rotation::to_array)
-    })?;
-    // Only the zero blend yields NaN here (finite unit inputs): report the first one.
-    match out.iter().position(|o| o[0].is_nan()) {
-        Some(i) => {
-            let what = "lerp (q1 = -q0 at h = 1/2)";
-            let a = q0[if q0.len() == 1 { 0 } else { i }];
-            let b = q1[if q1.len() == 1 { 0 } else { i }];
-            let hh = h[if h.len() == 1 { 0 } else { i }];
-            if q(a).is_finite() && q(b).is_finite() && hh.is_finite() {
-                Err(Error::ZeroQuaternion { what }.at(i))
-            } else {
-                Err(Error::NonFinite { what: "lerp", value: format!("{a:?}, {b:?}, {hh:?}") }.at(i))
-            }
-        }
-        None => Ok(()),
-    }
+        Ok(a.lerp(b, h)?.to_array())
+    })
 }
 
 #[cfg(test)]

@@ -1,9 +1,10 @@
 //! Batch kernels over slices: the hot paths behind the Python package, usable from Rust.
 //!
 //! Quaternions are `[T; 4]` (`[w, x, y, z]`), vectors `[T; 3]`, matrices
-//! [`Matrix3<T>`](crate::convert::matrix::Matrix3) (row-major). Every input slice has
-//! length 1 (broadcast) or the output's length; anything else is
-//! [`Error::LengthMismatch`]. Above [`PARALLEL_THRESHOLD`] elements the work is shared by
+//! [`Matrix3<T>`](crate::convert::matrix::Matrix3) (row-major). Outputs are any [`Output`]:
+//! a buffer to overwrite (`&mut [O]`, `&mut Vec<O>`, `&mut [O; N]`) or an [`Append`] to a
+//! new `Vec`. Every input slice has length 1 (broadcast) or the output's length; anything
+//! else is [`Error::LengthMismatch`]. Above [`PARALLEL_THRESHOLD`] elements the work is shared by
 //! rayon's threads.
 //!
 //! Functions that take rotations assume unit quaternions, as [`Rotation`] stores them
@@ -16,14 +17,20 @@
 //! let q0 = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]];
 //! let mut out = [[0.0; 4]; 2];
 //! batch::compose(&q1, &q0, &mut out).unwrap();
+//! // or into a new Vec, without zero-filling it first:
+//! let mut fresh = Vec::new();
+//! batch::compose(&q1, &q0, batch::Append::new(&mut fresh, 2)).unwrap();
+//! assert_eq!(fresh, out);
 //! assert_eq!(out[1], [0.0, 0.0, 1.0, 0.0]);     // k i = j
 //! ```
 
 pub mod algebra;
 pub(crate) mod kernel;
+mod output;
 mod representations;
+pub mod shape;
 
-pub use kernel::PARALLEL_THRESHOLD;
+pub use output::{Append, Output, CHUNK, PARALLEL_THRESHOLD};
 pub use representations::{from_euler, from_gibbs, from_mrp, from_two_vectors, mean, to_euler, to_gibbs, to_mrp};
 use kernel::{map1, map2, map3, try_map1, try_map2};
 
@@ -43,7 +50,7 @@ fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn compose<T: Real>(q1: &[[T; 4]], q0: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn compose<T: Real>(q1: &[[T; 4]], q0: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map2(("q1", q1), ("q0", q0), out, |a, b| (Quaternion::from_array(a) * Quaternion::from_array(b)).to_array())
 }
 
@@ -51,7 +58,7 @@ pub fn compose<T: Real>(q1: &[[T; 4]], q0: &[[T; 4]], out: &mut [[T; 4]]) -> Res
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn apply<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: &mut [[T; 3]]) -> Result<(), Error> {
+pub fn apply<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> Result<(), Error> {
     map2(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply(p))
 }
 
@@ -59,7 +66,7 @@ pub fn apply<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: &mut [[T; 3]]) -> Result<
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn apply_inverse<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: &mut [[T; 3]]) -> Result<(), Error> {
+pub fn apply_inverse<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> Result<(), Error> {
     map2(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply_inverse(p))
 }
 
@@ -67,7 +74,7 @@ pub fn apply_inverse<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: &mut [[T; 3]]) ->
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn inverse<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn inverse<T: Real>(q: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("q", q), out, |q| Quaternion::from_array(q).conj().to_array())
 }
 
@@ -76,7 +83,7 @@ pub fn inverse<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] or [`Error::NonFinite`] for the
 /// first bad element; [`Error::LengthMismatch`].
-pub fn normalize<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn normalize<T: Real>(q: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("q", q), out, |q| Ok(Quaternion::from_array(q).normalize()?.to_array()))
 }
 
@@ -84,7 +91,7 @@ pub fn normalize<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error>
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn canonical<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn canonical<T: Real>(q: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("q", q), out, |q| rot(q).canonical().to_array())
 }
 
@@ -92,7 +99,7 @@ pub fn canonical<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error>
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn renormalize<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn renormalize<T: Real>(q: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map1(("q", q), out, |q| rot(q).renormalize().to_array())
 }
 
@@ -100,7 +107,7 @@ pub fn renormalize<T: Real>(q: &[[T; 4]], out: &mut [[T; 4]]) -> Result<(), Erro
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn to_matrix<T: Real>(q: &[[T; 4]], out: &mut [Matrix3<T>]) -> Result<(), Error> {
+pub fn to_matrix<T: Real>(q: &[[T; 4]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
     map1(("q", q), out, |q| rot(q).to_matrix())
 }
 
@@ -110,7 +117,7 @@ pub fn to_matrix<T: Real>(q: &[[T; 4]], out: &mut [Matrix3<T>]) -> Result<(), Er
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::NotARotation`] / [`Error::NonFinite`];
 /// [`Error::LengthMismatch`].
-pub fn from_matrix<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_matrix<T: Real>(m: &[Matrix3<T>], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("matrices", m), out, |m| Ok(Rotation::from_matrix(m)?.to_array()))
 }
 
@@ -119,7 +126,7 @@ pub fn from_matrix<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), 
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::NonFinite`] / [`Error::NotUnique`];
 /// [`Error::LengthMismatch`].
-pub fn from_matrix_orthogonalized<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_matrix_orthogonalized<T: Real>(m: &[Matrix3<T>], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("matrices", m), out, |m| Ok(Rotation::from_matrix_orthogonalized(m)?.to_array()))
 }
 
@@ -127,7 +134,7 @@ pub fn from_matrix_orthogonalized<T: Real>(m: &[Matrix3<T>], out: &mut [[T; 4]])
 ///
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::NonFinite`]; [`Error::LengthMismatch`].
-pub fn from_rotvec<T: Real>(v: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_rotvec<T: Real>(v: &[[T; 3]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("rotvecs", v), out, |v| Ok(Rotation::from_rotvec(v)?.to_array()))
 }
 
@@ -135,7 +142,7 @@ pub fn from_rotvec<T: Real>(v: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Erro
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn to_rotvec<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error> {
+pub fn to_rotvec<T: Real>(q: &[[T; 4]], out: impl Output<[T; 3]>) -> Result<(), Error> {
     map1(("q", q), out, |q| rot(q).to_rotvec())
 }
 
@@ -144,7 +151,7 @@ pub fn to_rotvec<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error>
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroAxis`] / [`Error::NonFinite`];
 /// [`Error::LengthMismatch`].
-pub fn from_axis_angle<T: Real>(axis: &[[T; 3]], angle: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_axis_angle<T: Real>(axis: &[[T; 3]], angle: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map2(("axes", axis), ("angles", angle), out, |k, a| Ok(Rotation::from_axis_angle(k, a)?.to_array()))
 }
 
@@ -153,7 +160,7 @@ pub fn from_axis_angle<T: Real>(axis: &[[T; 3]], angle: &[T], out: &mut [[T; 4]]
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn to_axis_angle<T: Real>(q: &[[T; 4]], axes: &mut [[T; 3]], angles: &mut [T]) -> Result<(), Error> {
+pub fn to_axis_angle<T: Real>(q: &[[T; 4]], axes: impl Output<[T; 3]>, angles: impl Output<T>) -> Result<(), Error> {
     map1(("q", q), axes, |q| rot(q).to_axis_angle().0)?;
     map1(("q", q), angles, |q| rot(q).angle()) // the same angle, without the axis
 }
@@ -162,7 +169,7 @@ pub fn to_axis_angle<T: Real>(q: &[[T; 4]], axes: &mut [[T; 3]], angles: &mut [T
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn angle<T: Real>(q: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+pub fn angle<T: Real>(q: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
     map1(("q", q), out, |q| rot(q).angle())
 }
 
@@ -170,7 +177,7 @@ pub fn angle<T: Real>(q: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn angle_between<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+pub fn angle_between<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
     map2(("q0", q0), ("q1", q1), out, |a, b| rot(a).angle_to(rot(b)))
 }
 
@@ -178,7 +185,7 @@ pub fn angle_between<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: &mut [T]) -> Re
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn chordal_distance<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: &mut [T]) -> Result<(), Error> {
+pub fn chordal_distance<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
     map2(("q0", q0), ("q1", q1), out, |a, b| rot(a).chordal_distance(rot(b)))
 }
 
@@ -186,7 +193,7 @@ pub fn chordal_distance<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], out: &mut [T]) ->
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn slerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn slerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| rot(a).slerp(rot(b), h).to_array())
 }
 
@@ -194,25 +201,33 @@ pub fn slerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: &mut [[T; 4]])
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn nlerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn nlerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| rot(a).nlerp(rot(b), h).to_array())
 }
 
 /// Fills `out` with uniformly random rotations ([`Rotation::random`]), reproducibly from
-/// `seed`: element `i` comes from stream `i / 4096` of a PCG-64 generator seeded by
-/// `(seed, stream)`, so the result does not depend on the number of threads.
-pub fn random<T: Real>(out: &mut [[T; 4]], seed: u64) {
-    use rayon::prelude::*;
+/// `seed`: element `i` is draw `i mod 4096` of stream `i / 4096` of a PCG-64 generator
+/// seeded by `(seed, stream)`, so the result does not depend on the number of threads or on
+/// how the work is split (a run of work that starts inside a stream replays its first draws).
+///
+/// # Errors
+/// [`Error::OutOfMemory`] if `out` is an [`Append`] whose buffer cannot be allocated.
+pub fn random<T: Real>(out: impl Output<[T; 4]>, seed: u64) -> Result<(), Error> {
     const STREAM: usize = 4096;
-    let fill = |(s, chunk): (usize, &mut [[T; 4]])| {
-        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed ^ (s as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-        for o in chunk.iter_mut() {
-            *o = Rotation::<T>::random(&mut rng).to_array();
-        }
-    };
-    if out.len() < PARALLEL_THRESHOLD {
-        out.chunks_mut(STREAM).enumerate().for_each(fill);
-    } else {
-        out.par_chunks_mut(STREAM).enumerate().for_each(fill);
-    }
+    type Pcg = rand_pcg::Pcg64Mcg;
+    let stream = |s: usize| Pcg::seed_from_u64(seed ^ (s as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    // state: the generator and the index of the element it draws next
+    out.write_each_with(
+        || (stream(0), 0usize),
+        |(rng, next), i| {
+            if i != *next || i % STREAM == 0 {
+                *rng = stream(i / STREAM);
+                for _ in 0..i % STREAM {
+                    Rotation::<T>::random(rng);
+                }
+            }
+            *next = i + 1;
+            Rotation::<T>::random(rng).to_array()
+        },
+    )
 }

@@ -4,6 +4,7 @@
 
 use super::kernel::{map1, try_map1, try_map2, try_map_index};
 use crate::convert::euler::EulerSequence;
+use super::output::Output;
 use crate::error::Error;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -20,7 +21,7 @@ fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`]; [`Error::AtIndex`] around [`Error::NonFinite`].
-pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     let n = seq.len();
     if angles.len() != n * out.len() {
         return Err(Error::LengthMismatch { what: "Euler angles", expected: n * out.len(), found: angles.len() });
@@ -33,7 +34,7 @@ pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: &mut [[T; 4]])
 ///
 /// # Errors
 /// [`Error::InvalidArgument`] if `seq` has fewer than 3 axes; [`Error::LengthMismatch`].
-pub fn to_euler<T: Real>(seq: EulerSequence, q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<usize, Error> {
+pub fn to_euler<T: Real>(seq: EulerSequence, q: &[[T; 4]], out: impl Output<[T; 3]>) -> Result<usize, Error> {
     // to_euler_seq fails only for a sequence without 3 axes: check that once, here.
     Rotation::<T>::identity().to_euler_seq(seq)?;
     let locks = AtomicUsize::new(0);
@@ -51,7 +52,7 @@ pub fn to_euler<T: Real>(seq: EulerSequence, q: &[[T; 4]], out: &mut [[T; 3]]) -
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
-pub fn to_mrp<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error> {
+pub fn to_mrp<T: Real>(q: &[[T; 4]], out: impl Output<[T; 3]>) -> Result<(), Error> {
     map1(("q", q), out, |q| rot(q).to_mrp())
 }
 
@@ -59,7 +60,7 @@ pub fn to_mrp<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`]; [`Error::AtIndex`] around [`Error::NonFinite`].
-pub fn from_mrp<T: Real>(p: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_mrp<T: Real>(p: &[[T; 3]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("mrp", p), out, |p| Ok(Rotation::from_mrp(p)?.to_array()))
 }
 
@@ -68,7 +69,7 @@ pub fn from_mrp<T: Real>(p: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error> 
 /// # Errors
 /// [`Error::LengthMismatch`]; [`Error::AtIndex`] around [`Error::InvalidArgument`] for a
 /// 180° rotation.
-pub fn to_gibbs<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error> {
+pub fn to_gibbs<T: Real>(q: &[[T; 4]], out: impl Output<[T; 3]>) -> Result<(), Error> {
     try_map1(("q", q), out, |q| rot(q).to_gibbs())
 }
 
@@ -76,7 +77,7 @@ pub fn to_gibbs<T: Real>(q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<(), Error> 
 ///
 /// # Errors
 /// [`Error::LengthMismatch`]; [`Error::AtIndex`] around [`Error::NonFinite`].
-pub fn from_gibbs<T: Real>(g: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_gibbs<T: Real>(g: &[[T; 3]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map1(("gibbs", g), out, |g| Ok(Rotation::from_gibbs(g)?.to_array()))
 }
 
@@ -85,7 +86,7 @@ pub fn from_gibbs<T: Real>(g: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error
 /// # Errors
 /// [`Error::LengthMismatch`]; [`Error::AtIndex`] around [`Error::ZeroVector`] /
 /// [`Error::NonFinite`].
-pub fn from_two_vectors<T: Real>(a: &[[T; 3]], b: &[[T; 3]], out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn from_two_vectors<T: Real>(a: &[[T; 3]], b: &[[T; 3]], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map2(("a", a), ("b", b), out, |a, b| Ok(Rotation::from_two_vectors(a, b)?.to_array()))
 }
 
@@ -95,7 +96,7 @@ pub fn from_two_vectors<T: Real>(a: &[[T; 3]], b: &[[T; 3]], out: &mut [[T; 4]])
 /// # Errors
 /// [`Error::LengthMismatch`] if the groups do not tile `q` (or `weights`); [`Error::AtIndex`]
 /// (the group index) around the errors of [`Rotation::mean`].
-pub fn mean<T: Real>(q: &[[T; 4]], weights: Option<&[T]>, out: &mut [[T; 4]]) -> Result<(), Error> {
+pub fn mean<T: Real>(q: &[[T; 4]], weights: Option<&[T]>, out: impl Output<[T; 4]>) -> Result<(), Error> {
     if out.is_empty() || q.len() % out.len() != 0 {
         return Err(Error::LengthMismatch { what: "mean: rotations per group", expected: out.len().max(1), found: q.len() });
     }

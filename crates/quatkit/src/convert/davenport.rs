@@ -184,6 +184,7 @@ impl<T: Real> Rotation<T> {
 pub mod batch {
     use super::DavenportAxes;
     use crate::batch::kernel::{map1, try_map_index};
+    use crate::batch::Output;
     use crate::error::Error;
     use crate::quaternion::Quaternion;
     use crate::real::Real;
@@ -195,7 +196,7 @@ pub mod batch {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`]; [`Error::AtIndex`] around [`Error::NonFinite`].
-    pub fn from_davenport<T: Real>(axes: &DavenportAxes<T>, angles: &[T], out: &mut [[T; 4]]) -> Result<(), Error> {
+    pub fn from_davenport<T: Real>(axes: &DavenportAxes<T>, angles: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
         let n = axes.len();
         if angles.len() != n * out.len() {
             return Err(Error::LengthMismatch { what: "Davenport angles", expected: n * out.len(), found: angles.len() });
@@ -210,7 +211,7 @@ pub mod batch {
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] unless there are 3 axes; [`Error::LengthMismatch`].
-    pub fn to_davenport<T: Real>(axes: &DavenportAxes<T>, q: &[[T; 4]], out: &mut [[T; 3]]) -> Result<usize, Error> {
+    pub fn to_davenport<T: Real>(axes: &DavenportAxes<T>, q: &[[T; 4]], out: impl Output<[T; 3]>) -> Result<usize, Error> {
         Rotation::<T>::identity().to_davenport(axes)?;
         let locks = AtomicUsize::new(0);
         map1(("q", q), out, |q| {

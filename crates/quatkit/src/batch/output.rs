@@ -1,0 +1,163 @@
+//! Where a batch kernel writes its results: a caller's buffer, or new elements of a `Vec`.
+//!
+//! Every kernel in [`crate::batch`] takes its output as `impl Output<O>`:
+//!
+//! * `&mut [O]`, `&mut [O; N]` or `&mut Vec<O>`: an existing buffer, overwritten in place
+//!   (its length is the batch length);
+//! * [`Append`]: `len` new elements pushed onto a `Vec`, each written exactly once — no zero
+//!   fill first (which costs ~30 % of a memory-bound kernel at 10⁶ elements), no `unsafe`
+//!   (std's `extend` and rayon's `par_extend` write the spare capacity), and a failed
+//!   allocation is [`Error::OutOfMemory`] instead of an abort.
+//!
+//! ```
+//! use quatkit::batch::{self, Append};
+//! let q = [[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+//! let mut inplace = [[0.0; 4]; 2];
+//! batch::inverse(&q, &mut inplace)?;
+//! let mut fresh = Vec::new();
+//! batch::inverse(&q, Append::new(&mut fresh, 2))?;
+//! assert_eq!(fresh, inplace);
+//! # Ok::<(), quatkit::Error>(())
+//! ```
+
+use crate::error::Error;
+use rayon::prelude::*;
+use std::sync::Mutex;
+
+/// From this many elements on, work is split across rayon's threads (its start-up costs
+/// ~12–15 µs here, about 30k quaternion products).
+pub const PARALLEL_THRESHOLD: usize = 32 * 1024;
+
+/// Elements per parallel task (at least; the last may be shorter).
+pub const CHUNK: usize = 8 * 1024;
+
+/// The output of a batch kernel: `len()` elements, each written once by [`write_each`](Self::write_each).
+pub trait Output<O: Send> {
+    /// The number of elements the kernel produces.
+    fn len(&self) -> usize;
+
+    /// `true` when [`len`](Self::len) is 0.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Writes `f(&mut state, i)` to element `i` for every `i < len()`, in increasing `i`
+    /// within each run of work, on rayon's threads from [`PARALLEL_THRESHOLD`] elements on.
+    /// Each run of work starts with a fresh `state = init()` (a random generator, say), and
+    /// runs are at least [`CHUNK`] elements long except the last.
+    ///
+    /// # Errors
+    /// [`Error::OutOfMemory`] if a new buffer cannot be allocated ([`Append`] only).
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error>;
+
+    /// Writes `f(i)` to element `i` for every `i < len()` (see [`write_each_with`](Self::write_each_with)).
+    ///
+    /// # Errors
+    /// As [`write_each_with`](Self::write_each_with).
+    fn write_each(self, f: impl Fn(usize) -> O + Sync + Send) -> Result<(), Error>
+    where
+        Self: Sized,
+    {
+        self.write_each_with(|| (), |_, i| f(i))
+    }
+}
+
+impl<O: Send> Output<O> for &mut [O] {
+    fn len(&self) -> usize {
+        <[O]>::len(self)
+    }
+
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+        let run = |base: usize, chunk: &mut [O]| {
+            let mut state = init();
+            chunk.iter_mut().enumerate().for_each(|(j, o)| *o = f(&mut state, base + j));
+        };
+        if self.len() < PARALLEL_THRESHOLD {
+            run(0, self);
+        } else {
+            self.par_chunks_mut(CHUNK).enumerate().for_each(|(c, chunk)| run(c * CHUNK, chunk));
+        }
+        Ok(())
+    }
+}
+
+impl<O: Send, const N: usize> Output<O> for &mut [O; N] {
+    fn len(&self) -> usize {
+        N
+    }
+
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+        self.as_mut_slice().write_each_with(init, f)
+    }
+}
+
+impl<O: Send> Output<O> for &mut Vec<O> {
+    fn len(&self) -> usize {
+        Vec::len(self)
+    }
+
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+        self.as_mut_slice().write_each_with(init, f)
+    }
+}
+
+/// `len` new elements to push onto `vec`: the output of a kernel when there is no buffer
+/// yet. The capacity is reserved with `try_reserve_exact`, so an impossible size is
+/// [`Error::OutOfMemory`], not an abort.
+#[derive(Debug)]
+pub struct Append<'a, O> {
+    vec: &'a mut Vec<O>,
+    len: usize,
+}
+
+impl<'a, O> Append<'a, O> {
+    /// `len` elements to be appended to `vec`.
+    pub fn new(vec: &'a mut Vec<O>, len: usize) -> Self {
+        Append { vec, len }
+    }
+}
+
+impl<O: Send> Output<O> for Append<'_, O> {
+    fn len(&self) -> usize {
+        self.len
+    }
+
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+        let n = self.len;
+        self.vec
+            .try_reserve_exact(n)
+            .map_err(|_| Error::OutOfMemory { bytes: n.saturating_mul(std::mem::size_of::<O>()) })?;
+        if n < PARALLEL_THRESHOLD {
+            let mut state = init();
+            self.vec.extend((0..n).map(|i| f(&mut state, i)));
+        } else {
+            // an indexed parallel iterator: rayon writes it straight into the reserved capacity
+            self.vec.par_extend((0..n).into_par_iter().with_min_len(CHUNK).map_init(init, f));
+        }
+        Ok(())
+    }
+}
+
+/// Runs `f(i)?` for every output element. On failure the error of the *lowest* failing
+/// index, wrapped by [`Error::at`], whichever thread found it; failed elements are written
+/// as `O::default()` and the output is not to be used.
+pub(crate) fn try_fill<O: Send + Default>(
+    out: impl Output<O>,
+    f: impl Fn(usize) -> Result<O, Error> + Sync + Send,
+) -> Result<(), Error> {
+    let first: Mutex<Option<Error>> = Mutex::new(None);
+    out.write_each(|i| {
+        f(i).unwrap_or_else(|e| {
+            // a poisoned lock only means another thread panicked while recording: keep going
+            let mut slot = first.lock().unwrap_or_else(|p| p.into_inner());
+            if slot.as_ref().and_then(Error::index).is_none_or(|j| i < j) {
+                *slot = Some(e.at(i));
+            }
+            O::default()
+        })
+    })?;
+    match first.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
