@@ -97,7 +97,7 @@ class TestValues:
     def test_zero_quaternion_names_the_element(self):
         q = np.ones((3, 4))
         q[1] = 0
-        with pytest.raises(ValueError, match=r"from_quat: element 1: .*zero"):
+        with pytest.raises(ValueError, match=r"from_quat: quat: element 1: the quaternion is zero"):
             Rotation.from_quat(q)
         q = np.ones((2, 3, 4))
         q[1, 2] = 0

@@ -100,7 +100,7 @@ class TestAlgebra:
     def test_product_is_the_lecture_formula(self, a):
         got = (Quaternion(a[0]) * Quaternion(a[1])).components
         want = hamilton(a[0], a[1])
-        scale = np.linalg.norm(a[0]) * np.linalg.norm(a[1])
+        scale = math.hypot(*a[0]) * math.hypot(*a[1])  # np.linalg.norm underflows below ~1e-154
         assert np.all(np.abs(got - want) <= 8 * EPS64 * scale)
 
     def test_batch_product_matches_reference(self, rng):

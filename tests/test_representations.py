@@ -317,7 +317,7 @@ def test_bad_sequences(bad):
 def test_euler_non_finite_names_the_element():
     a = np.zeros((3, 3))
     a[1, 2] = np.nan
-    with pytest.raises(ValueError, match=r"Rotation.from_euler: element 1: .*non-finite"):
+    with pytest.raises(ValueError, match=r"Rotation.from_euler: angles: element 1 .*non-finite"):
         Rotation.from_euler("xyz", a)
 
 

@@ -11,7 +11,7 @@ from hypothesis.extra import numpy as hnp
 import quatkit
 from quatkit import Quaternion, Rotation
 
-from conftest import random_unit, same_rotation_quats
+from conftest import EPS64, random_unit, same_rotation_quats
 
 PI = math.pi
 
@@ -207,14 +207,14 @@ class TestComposition:
         assert Rotation.identity(10).approx_equal(e).all()
         assert Rotation.identity().shape == () and Rotation.identity((2, 3)).shape == (2, 3)
 
-    def test_renormalized_removes_drift(self):
+    def test_composition_does_not_drift(self):
+        # every product is renormalised (first order, q (3 - |q|^2) / 2): no drift to undo
         step = Rotation.from_rotvec([0.1, 0.2, 0.3])
         r = Rotation.identity()
         for _ in range(2000):
             r = step * r
-        drift = abs(r.quaternion.norm() - 1)
-        assert drift > 0, "composition drifts off the unit sphere"
-        assert abs(r.renormalized().quaternion.norm() - 1) <= 2.3e-16 < drift or drift < 2.3e-16
+        assert abs(r.quaternion.norm() - 1) <= 2 * EPS64
+        assert abs(r.renormalized().quaternion.norm() - 1) <= 2 * EPS64
 
 
 class TestDistances:
@@ -296,8 +296,8 @@ class TestContainer:
             r[3]
         with pytest.raises(IndexError):
             r[0, 0]
-        with pytest.raises(TypeError, match="single Rotation"):
-            Rotation.identity()[0]
+        with pytest.raises(IndexError, match="too many indices"):
+            Rotation.identity()[0]  # as for a 0-d array
         with pytest.raises(TypeError, match="len"):
             len(Rotation.identity())
         with pytest.raises(TypeError):

@@ -409,11 +409,13 @@ def test_integrate_callable_exceptions_propagate():
 
 
 def test_integrate_callable_results():
-    # lists, tuples, float32 arrays and numpy arrays are all accepted
-    for f in (lambda t: [0, 0, 1], lambda t: (0.0, 0.0, 1.0), lambda t: np.array([0, 0, 1], dtype=np.float32),
+    # lists, tuples, integer arrays and arrays of the precision at hand are accepted
+    for f in (lambda t: [0, 0, 1], lambda t: (0.0, 0.0, 1.0), lambda t: np.array([0, 0, 1]),
               lambda t: np.array([0.0, 0.0, 1.0])):
         r = qk.integrate_angular_velocity(f, [0.0, 0.5])
         assert float(r[1].distance(Rotation.from_rotvec([0.0, 0.0, 0.5]))) <= 4 * EPS
+    with pytest.raises(TypeError, match="float32"):  # the dtype rule: never converted silently
+        qk.integrate_angular_velocity(lambda t: np.array([0, 0, 1], dtype=np.float32), [0.0, 0.5])
     with pytest.raises(ValueError, match=r"omega\(.*\) must return 3 numbers"):
         qk.integrate_angular_velocity(lambda t: np.zeros(4), [0.0, 1.0])
     with pytest.raises(ValueError, match="non-finite"):
@@ -445,7 +447,7 @@ def test_integrate_float32():
     samples = qk.integrate_angular_velocity([[0.0, 1.0, 0.0]] * 11, t.tolist(), initial=r0)
     assert samples.dtype == np.float32  # the initial rotation's precision; lists follow it
     assert float(samples[-1].distance(Rotation.from_rotvec([0.0, 1.0, 0.0]).astype(np.float32) * r0)) < 1e-6
-    f = qk.integrate_angular_velocity(nasty_omega, t.astype(np.float32))
+    f = qk.integrate_angular_velocity(lambda s: nasty_omega(s).astype(np.float32), t.astype(np.float32))
     assert f.dtype == np.float32
     ref = qk.integrate_angular_velocity(nasty_omega, t)
     assert float(np.max(f.astype(np.float64).distance(ref))) < 1e-5

@@ -1,65 +1,55 @@
 //! `quatkit._core`: the PyO3 bindings of the quatkit core crate. Python holds no math: these
-//! classes validate and shape their inputs and hand slices to `quatkit::batch`.
+//! classes validate and shape their inputs, hand slices to `quatkit::batch` and keep or
+//! return the results.
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`storage`] | [`storage::Batch`]: Rust-owned quaternions + shape; read-only NumPy views |
+//! | [`input`] | Python objects → borrowed float arrays (the dtype rule), numbers, shapes, dtypes |
+//! | [`broadcast`] | NumPy broadcasting of operands, by `quatkit::batch::shape` |
+//! | [`output`] | kernels into new `Vec`s (GIL released), results as `Batch`es or NumPy arrays |
+//! | [`errors`] | core errors → `ValueError`/`MemoryError`; the bindings' own messages |
+//! | [`array_base`] | the array behaviour every class shares, emitted by `array_methods!` |
+//! | `quaternion`, `rotation` | the `Quaternion` and `Rotation` classes; `lerp`, `nlerp`, `slerp` |
+//! | `representations` | Euler, Davenport, MRP, Gibbs, two vectors, `align_vectors`, `mean` on `Rotation` |
+//! | `trajectory` | `Slerp`, `Squad`, `RotationSpline`; angular velocity; integration |
+//! | `so3` | the SO(3) Jacobians |
+//!
+//! Safety: no panic crosses into Python (allocation failure is `MemoryError`, impossible
+//! shapes `ValueError`); the one `unsafe` expression is the read-only NumPy view in
+//! `storage.rs`, with its SAFETY comment.
+
+#![deny(clippy::undocumented_unsafe_blocks)]
 
 use pyo3::prelude::*;
 
-pub mod store;
+pub mod array_base;
+pub mod broadcast;
+pub mod errors;
+pub mod input;
+pub mod output;
 mod quaternion;
-mod rotation;
 mod representations;
+mod rotation;
 mod so3;
+pub mod storage;
 mod trajectory;
 
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    output::init_max_dims(m.py())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<quaternion::PyQuaternion>()?;
+    m.add_class::<quaternion::QuaternionIterator>()?;
     m.add_class::<rotation::PyRotation>()?;
+    m.add_class::<rotation::RotationIterator>()?;
+    m.add_class::<storage::SharedBuffer>()?;
     representations::register(m)?;
     trajectory::register(m)?;
     so3::register(m)?;
-    m.add_class::<store_iter::Iter>()?;
     m.add_function(wrap_pyfunction!(rotation::lerp, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::nlerp, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::slerp, m)?)?;
     m.add_function(wrap_pyfunction!(rotation::_rotation_from_unit, m)?)?;
     Ok(())
-}
-
-mod store_iter {
-    use super::quaternion::PyQuaternion;
-    use super::rotation::PyRotation;
-    use super::store::{item, QStore};
-    use pyo3::prelude::*;
-
-    /// Iterator over the first axis of a `Quaternion` or `Rotation`.
-    #[pyclass(module = "quatkit", name = "_Iter")]
-    pub struct Iter {
-        pub src: QStore,
-        pub rotation: bool,
-        pub i: usize,
-        pub n: usize,
-    }
-
-    #[pymethods]
-    impl Iter {
-        fn __iter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
-            slf
-        }
-        fn __next__(&mut self, py: Python<'_>) -> PyResult<Option<Py<PyAny>>> {
-            if self.i >= self.n {
-                return Ok(None);
-            }
-            let s = item(py, &self.src, self.i)?;
-            self.i += 1;
-            Ok(Some(if self.rotation {
-                Py::new(py, PyRotation { s })?.into_any()
-            } else {
-                Py::new(py, PyQuaternion { s })?.into_any()
-            }))
-        }
-        fn __length_hint__(&self) -> usize {
-            self.n - self.i
-        }
-    }
 }

@@ -1,17 +1,21 @@
-//! The representations and estimators of issue 4 on `quatkit.Rotation`: Euler angles,
+//! The representations and estimators on `quatkit.Rotation`: Euler angles,
 //! modified Rodrigues parameters, Gibbs vectors, the shortest arc between two vectors,
 //! Wahba's problem (`align_vectors`) and the chordal mean. A second `#[pymethods]` block of
 //! `PyRotation` (pyo3's `multiple-pymethods`); every formula is in `quatkit`, these methods
 //! only validate, shape and hand slices to `quatkit::batch`.
 
+use crate::broadcast::pair;
+use crate::errors::{core_error, value_error, vec_with_capacity};
+use crate::input::{any_floats, check_finite, floats, is_float32, param, Floats, Precision};
+use crate::output::{array, quats, run};
 use crate::rotation::PyRotation;
-use crate::store::*;
-use crate::with_t;
-use numpy::PyArrayDyn;
+use crate::storage::{Batch, Elem};
+use crate::{dispatch, dispatch_floats};
 use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use quatkit::batch;
+use quatkit::batch::shape::{broadcast_to, format_shape, gather_strided};
 use quatkit::convert::davenport::{self, DavenportAxes};
 use quatkit::convert::euler::EulerSequence;
 use quatkit::Rotation;
@@ -31,34 +35,55 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("GimbalLockWarning", m.py().get_type::<GimbalLockWarning>())
 }
 
-fn radians<T: Elem>(d: &[T], degrees: bool) -> Cow<'_, [T]> {
-    if degrees {
-        Cow::Owned(d.iter().map(|x| x.to_radians()).collect())
-    } else {
-        Cow::Borrowed(d)
+/// Angles in radians: `values` as they are, or converted from degrees.
+fn radians<'a, T: Elem>(values: &'a [T], degrees: bool, ctx: &str) -> PyResult<Cow<'a, [T]>> {
+    if !degrees {
+        return Ok(Cow::Borrowed(values));
     }
+    let mut v = vec_with_capacity(ctx, values.len())?;
+    v.extend(values.iter().map(|x| x.to_radians()));
+    Ok(Cow::Owned(v))
 }
 
 fn parse_seq(seq: &str, ctx: &str) -> PyResult<EulerSequence> {
-    EulerSequence::parse(seq).map_err(|e| err(ctx, &[], e))
+    EulerSequence::parse(seq).map_err(|e| value_error(ctx, e))
 }
 
-/// The precision of the first argument that is a float64/float32 ndarray (lists and
-/// integer arrays adopt it); `None` if there is none.
-fn pick_dt(objs: &[Option<&Bound<'_, PyAny>>]) -> Option<Dt> {
-    objs.iter().flatten().find_map(|o| {
-        if o.cast::<PyArrayDyn<f64>>().is_ok() {
-            Some(Dt::F64)
-        } else if o.cast::<PyArrayDyn<f32>>().is_ok() {
-            Some(Dt::F32)
-        } else {
-            None
-        }
-    })
+/// The precision of the first float32 array among `objs` (float64 otherwise): lists and
+/// integer arrays adopt it.
+fn precision_of(objs: &[Option<&Bound<'_, PyAny>>]) -> Precision {
+    if objs.iter().flatten().any(|o| is_float32(o)) {
+        Precision::F32
+    } else {
+        Precision::F64
+    }
+}
+
+/// Warns `GimbalLockWarning` for `locks` of `n` elements at an exact gimbal lock.
+fn warn_locks(py: Python<'_>, what: &str, locks: usize, n: usize, single: bool) -> PyResult<()> {
+    if locks == 0 {
+        return Ok(());
+    }
+    let msg = if single {
+        format!("{what}: the rotation is exactly at gimbal lock; its third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
+    } else {
+        format!("{what}: {locks} of {n} rotations are exactly at gimbal lock; their third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
+    };
+    let msg = std::ffi::CString::new(msg).map_err(crate::errors::internal)?;
+    PyErr::warn(py, &py.get_type::<GimbalLockWarning>(), &msg, 1)
+}
+
+/// The leading shape of angles for a `k`-axis sequence: `(..., k)`, or any shape for one axis.
+fn angle_shape(shape: &[usize], k: usize, what: &str) -> PyResult<Vec<usize>> {
+    if k == 1 {
+        Ok(shape.to_vec())
+    } else {
+        crate::input::lead(shape, &[k], what)
+    }
 }
 
 /// The elements of `data` (C order, `shape`) with the axes `perm` in that order.
-fn permuted<E: Copy>(data: &[E], shape: &[usize], perm: &[usize]) -> Vec<E> {
+fn permuted<E: Copy>(data: &[E], shape: &[usize], perm: &[usize], ctx: &str) -> PyResult<Vec<E>> {
     let nd = shape.len();
     let mut src_stride = vec![1usize; nd];
     for d in (0..nd.saturating_sub(1)).rev() {
@@ -66,7 +91,7 @@ fn permuted<E: Copy>(data: &[E], shape: &[usize], perm: &[usize]) -> Vec<E> {
     }
     let out_shape: Vec<usize> = perm.iter().map(|&p| shape[p]).collect();
     let stride: Vec<usize> = perm.iter().map(|&p| src_stride[p]).collect();
-    gather_strided(data, &out_shape, &stride)
+    gather_strided(data, &out_shape, &stride).map_err(|e| core_error(ctx, shape, e))
 }
 
 /// The reduced axes of `mean(axis=...)`, normalised to `0..ndim`, sorted, no repeats.
@@ -74,23 +99,24 @@ fn mean_axes(axis: Option<&Bound<'_, PyAny>>, ndim: usize, ctx: &str) -> PyResul
     let Some(axis) = axis.filter(|a| !a.is_none()) else {
         return Ok((0..ndim).collect());
     };
+    let bad = || PyTypeError::new_err(format!("{ctx}: axis must be None, an int or a tuple of ints, got {}", crate::input::name_of(axis)));
     let list: Vec<i64> = if let Ok(t) = axis.cast::<PyTuple>() {
-        t.extract().map_err(|_| PyTypeError::new_err(format!("{ctx}: axis must be None, an int or a tuple of ints")))?
-    } else if let Ok(a) = axis.extract::<i64>() {
-        vec![a] // Python and NumPy integers (anything with __index__)
+        t.extract().map_err(|_| bad())?
+    } else if axis.cast::<pyo3::types::PyBool>().is_ok() {
+        return Err(bad());
     } else {
-        return Err(PyTypeError::new_err(format!("{ctx}: axis must be None, an int or a tuple of ints, got {}", type_name(axis))));
+        vec![axis.extract::<i64>().map_err(|_| bad())?] // Python and NumPy integers
     };
+    let n = i64::try_from(ndim).map_err(crate::errors::internal)?;
     let mut out = Vec::with_capacity(list.len());
     for a in list {
-        let n = ndim as i64;
         if a < -n || a >= n {
             return Err(PyValueError::new_err(format!(
                 "{ctx}: axis {a} is out of bounds for rotations of {ndim} dimension{}",
                 if ndim == 1 { "" } else { "s" }
             )));
         }
-        let a = if a < 0 { a + n } else { a } as usize;
+        let a = usize::try_from(if a < 0 { a + n } else { a }).map_err(crate::errors::internal)?;
         if out.contains(&a) {
             return Err(PyValueError::new_err(format!("{ctx}: axis {a} is repeated")));
         }
@@ -101,25 +127,54 @@ fn mean_axes(axis: Option<&Bound<'_, PyAny>>, ndim: usize, ctx: &str) -> PyResul
 }
 
 /// Davenport axes `(k, 3)` (or `(3,)` for one) and an order `"e"`/`"extrinsic"`/`"i"`/`"intrinsic"`.
-fn davenport_axes<T: Elem>(axes: &FArr<'_>, order: &str, ctx: &str) -> PyResult<DavenportAxes<T>> {
+fn davenport_axes<T: Elem>(axes: &Floats<'_, T>, order: &str, ctx: &str) -> PyResult<DavenportAxes<T>> {
     let intrinsic = match order {
         "e" | "extrinsic" => false,
         "i" | "intrinsic" => true,
-        o => {
-            return Err(PyValueError::new_err(format!(
-                "{ctx}: order must be \"e\"/\"extrinsic\" or \"i\"/\"intrinsic\", got {o:?}"
-            )))
-        }
+        o => return Err(PyValueError::new_err(format!("{ctx}: order must be \"e\"/\"extrinsic\" or \"i\"/\"intrinsic\", got {o:?}"))),
     };
-    let ok = matches!(axes.shape(), [3] | [1..=3, 3]);
-    if !ok {
+    if !matches!(axes.shape(), [3] | [1..=3, 3]) {
         return Err(PyValueError::new_err(format!(
             "{ctx}: axes must have shape (3,) or (k, 3) with k = 1, 2 or 3, got shape {}",
-            fmt_shape(axes.shape())
+            format_shape(axes.shape())
         )));
     }
-    let a: &[[T; 3]] = packed(T::farr(axes).unwrap());
-    DavenportAxes::new(a, intrinsic).map_err(|e| err(ctx, &[], e))
+    check_finite(axes.values()?, 3, &[], &format!("{ctx}: axes"))?;
+    DavenportAxes::new(axes.rows::<3>()?, intrinsic).map_err(|e| value_error(ctx, e))
+}
+
+fn wrap<T: Elem>(b: Batch<T>) -> PyRotation {
+    PyRotation { data: T::wrap(b) }
+}
+
+/// Rotations from `(..., 3)` parameter vectors by `kernel` (MRP, Gibbs).
+fn from_vectors<T: Elem>(
+    py: Python<'_>,
+    a: &Floats<'_, T>,
+    ctx: &str,
+    what: &str,
+    kernel: impl Fn(&[[T; 3]], batch::Append<'_, [T; 4]>) -> Result<(), quatkit::Error> + Send + Sync,
+) -> PyResult<PyRotation> {
+    let shape = a.lead(&[3], what)?;
+    let v = a.rows::<3>()?;
+    Ok(wrap(quats(py, ctx, &shape, |o| kernel(v, o))?))
+}
+
+/// Three angles per rotation, `(..., 3)`, from `kernel` (radians), in degrees if asked.
+fn euler_like<'py, T: Elem>(
+    py: Python<'py>,
+    ctx: &str,
+    b: &Batch<T>,
+    degrees: bool,
+    kernel: impl FnOnce(batch::Append<'_, [T; 3]>) -> Result<(), quatkit::Error> + Send,
+) -> PyResult<Bound<'py, PyAny>> {
+    crate::output::check_dims(b.shape(), &[3])?;
+    let mut angles = crate::output::compute(py, ctx, b.shape(), kernel)?;
+    if degrees {
+        angles.iter_mut().for_each(|e| *e = e.map(|c| c.to_degrees()));
+    }
+    let dims = b.shape().iter().chain(&[3]).copied().collect();
+    Ok(crate::output::to_numpy::<T, [T; 3]>(py, angles, dims)?.into_any())
 }
 
 #[pymethods]
@@ -135,25 +190,25 @@ impl PyRotation {
     ///
     /// ``angles``: for a sequence of ``k ≥ 2`` axes an array ``(..., k)``; for one axis a
     /// number (one rotation) or an array whose every element is an angle (the rotations have
-    /// its shape). Radians, or degrees with ``degrees=True`` (converted in the Rust core).
+    /// its shape). Radians, or degrees with ``degrees=True``.
     /// ``ValueError`` for a bad sequence, a wrong last dimension or NaN/infinity.
     #[staticmethod]
     #[pyo3(signature = (seq, angles, degrees = false))]
-    fn from_euler(py: Python<'_>, seq: &str, angles: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Self> {
+    fn from_euler(
+        py: Python<'_>,
+        #[pyo3(from_py_with = param::seq)] seq: String,
+        angles: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = param::degrees)] degrees: bool,
+    ) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_euler";
-        let s = parse_seq(seq, CTX)?;
-        let arr = float_array(angles, None, &format!("{CTX}: angles"))?;
-        let k = s.len();
-        let shape = if k == 1 {
-            arr.shape().to_vec()
-        } else {
-            lead(arr.shape(), &[k], &format!("{CTX}: angles for the {k}-axis sequence {seq:?}"))?.to_vec()
-        };
-        let st = with_t!(arr.dt(), T => {
-            let a = radians(T::farr(&arr).unwrap(), degrees);
-            out_q::<T>(py, &shape, CTX, |o| batch::from_euler(s, &a, o))?
-        });
-        Ok(PyRotation { s: st })
+        let s = parse_seq(&seq, CTX)?;
+        let what = format!("{CTX}: angles");
+        dispatch_floats!(any_floats(angles, None, &what)?, a => {
+            let shape = angle_shape(a.shape(), s.len(), &format!("{what} for the {}-axis sequence {seq:?}", s.len()))?;
+            check_finite(a.values()?, s.len(), &shape, &what)?;
+            let rad = radians(a.values()?, degrees, CTX)?;
+            Ok(wrap(quats(py, CTX, &shape, |o| batch::from_euler(s, &rad, o))?))
+        })
     }
 
     /// as_euler(seq, degrees=False, *, suppress_warnings=False) -> ndarray
@@ -173,9 +228,15 @@ impl PyRotation {
     /// in the first. A ``quatkit.GimbalLockWarning`` (a ``UserWarning``) then says how many
     /// elements were locked, unless ``suppress_warnings=True``.
     #[pyo3(signature = (seq, degrees = false, *, suppress_warnings = false))]
-    fn as_euler<'py>(&self, py: Python<'py>, seq: &str, degrees: bool, suppress_warnings: bool) -> PyResult<Bound<'py, PyAny>> {
+    fn as_euler<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = param::seq)] seq: String,
+        #[pyo3(from_py_with = param::degrees)] degrees: bool,
+        #[pyo3(from_py_with = param::suppress_warnings)] suppress_warnings: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
         const CTX: &str = "Rotation.as_euler";
-        let s = parse_seq(seq, CTX)?;
+        let s = parse_seq(&seq, CTX)?;
         if s.len() != 3 {
             return Err(PyValueError::new_err(format!(
                 "{CTX}: sequence {seq:?} has {} ax{}; as_euler solves for three angles (use a sequence of 3 axes)",
@@ -183,30 +244,20 @@ impl PyRotation {
                 if s.len() == 1 { "is" } else { "es" }
             )));
         }
-        let mut locks = 0usize;
-        let n = self.s.size();
-        let out = with_t!(self.s.dt(), T => {
-            let v = T::view(&self.s).unwrap();
-            out_array::<T, [T; 3]>(py, v.shape, &[3], CTX, |o| {
-                locks = batch::to_euler(s, v.data, o)?;
-                if degrees {
-                    o.iter_mut().for_each(|e| *e = e.map(|c| c.to_degrees()));
-                }
+        fn typed<'py, T: Elem>(py: Python<'py>, b: &Batch<T>, s: EulerSequence, degrees: bool) -> PyResult<(Bound<'py, PyAny>, usize)> {
+            let mut locks = 0;
+            let angles = euler_like(py, CTX, b, degrees, |o| {
+                locks = batch::to_euler(s, b.items(), o)?;
                 Ok(())
-            })?.into_any()
-        });
-        if locks > 0 && !suppress_warnings {
-            let msg = if self.s.is_single() {
-                format!("as_euler({seq:?}): the rotation is exactly at gimbal lock; its third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
-            } else {
-                format!("as_euler({seq:?}): {locks} of {n} rotations are exactly at gimbal lock; their third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
-            };
-            let msg = std::ffi::CString::new(msg).expect("no NUL in the message");
-            PyErr::warn(py, &py.get_type::<GimbalLockWarning>(), &msg, 1)?;
+            })?;
+            Ok((angles, locks))
+        }
+        let (out, locks) = dispatch!(&self.data, b => typed(py, b, s, degrees))?;
+        if !suppress_warnings {
+            warn_locks(py, &format!("as_euler({seq:?})"), locks, self.data.len(), self.data.is_single())?;
         }
         Ok(out)
     }
-
     /// from_davenport(axes, order, angles, degrees=False) -> Rotation
     ///
     /// Rotations from Davenport angles: turns about arbitrary ``axes`` ``(k, 3)`` (``k`` = 1 to
@@ -217,23 +268,25 @@ impl PyRotation {
     /// ``angles`` as in ``from_euler``: ``(..., k)``, or for one axis any shape.
     #[staticmethod]
     #[pyo3(signature = (axes, order, angles, degrees = false))]
-    fn from_davenport(py: Python<'_>, axes: &Bound<'_, PyAny>, order: &str, angles: &Bound<'_, PyAny>, degrees: bool) -> PyResult<Self> {
+    fn from_davenport(
+        py: Python<'_>,
+        axes: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = param::order)] order: String,
+        angles: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = param::degrees)] degrees: bool,
+    ) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_davenport";
-        let dt = pick_dt(&[Some(angles), Some(axes)]);
-        let arr = float_array(angles, dt, &format!("{CTX}: angles"))?;
-        let ax = float_array(axes, Some(arr.dt()), &format!("{CTX}: axes"))?;
-        let st = with_t!(arr.dt(), T => {
+        fn typed<T: Elem>(py: Python<'_>, axes: &Bound<'_, PyAny>, order: &str, a: &Floats<'_, T>, degrees: bool) -> PyResult<PyRotation> {
+            let ax = floats::<T>(axes, &format!("{CTX}: axes"))?;
             let dav = davenport_axes::<T>(&ax, order, CTX)?;
-            let k = dav.len();
-            let shape = if k == 1 {
-                arr.shape().to_vec()
-            } else {
-                lead(arr.shape(), &[k], &format!("{CTX}: angles for {k} axes"))?.to_vec()
-            };
-            let a = radians(T::farr(&arr).unwrap(), degrees);
-            out_q::<T>(py, &shape, CTX, |o| davenport::batch::from_davenport(&dav, &a, o))?
-        });
-        Ok(PyRotation { s: st })
+            let what = format!("{CTX}: angles");
+            let shape = angle_shape(a.shape(), dav.len(), &format!("{what} for {} axes", dav.len()))?;
+            check_finite(a.values()?, dav.len(), &shape, &what)?;
+            let rad = radians(a.values()?, degrees, CTX)?;
+            Ok(wrap(quats(py, CTX, &shape, |o| davenport::batch::from_davenport(&dav, &rad, o))?))
+        }
+        let p = precision_of(&[Some(angles), Some(axes)]);
+        dispatch_floats!(any_floats(angles, Some(p), &format!("{CTX}: angles"))?, a => typed(py, axes, &order, &a, degrees))
     }
 
     /// as_davenport(axes, order, degrees=False, *, suppress_warnings=False) -> ndarray
@@ -251,36 +304,26 @@ impl PyRotation {
         &self,
         py: Python<'py>,
         axes: &Bound<'py, PyAny>,
-        order: &str,
-        degrees: bool,
-        suppress_warnings: bool,
+        #[pyo3(from_py_with = param::order)] order: String,
+        #[pyo3(from_py_with = param::degrees)] degrees: bool,
+        #[pyo3(from_py_with = param::suppress_warnings)] suppress_warnings: bool,
     ) -> PyResult<Bound<'py, PyAny>> {
         const CTX: &str = "Rotation.as_davenport";
-        let ax = float_array(axes, Some(self.s.dt()), &format!("{CTX}: axes"))?;
-        let mut locks = 0usize;
-        let n = self.s.size();
-        let out = with_t!(self.s.dt(), T => {
+        fn typed<'py, T: Elem>(py: Python<'py>, b: &Batch<T>, axes: &Bound<'py, PyAny>, order: &str, degrees: bool, locks: &mut usize) -> PyResult<Bound<'py, PyAny>> {
+            let ax = floats::<T>(axes, &format!("{CTX}: axes"))?;
             let dav = davenport_axes::<T>(&ax, order, CTX)?;
             if dav.len() != 3 {
                 return Err(PyValueError::new_err(format!("{CTX}: needs 3 axes to solve for, got {}", dav.len())));
             }
-            let v = T::view(&self.s).unwrap();
-            out_array::<T, [T; 3]>(py, v.shape, &[3], CTX, |o| {
-                locks = davenport::batch::to_davenport(&dav, v.data, o)?;
-                if degrees {
-                    o.iter_mut().for_each(|e| *e = e.map(|c| c.to_degrees()));
-                }
+            euler_like(py, CTX, b, degrees, |o| {
+                *locks = davenport::batch::to_davenport(&dav, b.items(), o)?;
                 Ok(())
-            })?.into_any()
-        });
-        if locks > 0 && !suppress_warnings {
-            let msg = if self.s.is_single() {
-                "as_davenport: the rotation is exactly at gimbal lock; its third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.".to_string()
-            } else {
-                format!("as_davenport: {locks} of {n} rotations are exactly at gimbal lock; their third angle was set to 0 (only the sum or difference of the outer angles is defined). Pass suppress_warnings=True to silence this.")
-            };
-            let msg = std::ffi::CString::new(msg).expect("no NUL in the message");
-            PyErr::warn(py, &py.get_type::<GimbalLockWarning>(), &msg, 1)?;
+            })
+        }
+        let mut locks = 0usize;
+        let out = dispatch!(&self.data, b => typed(py, b, axes, &order, degrees, &mut locks))?;
+        if !suppress_warnings {
+            warn_locks(py, "as_davenport", locks, self.data.len(), self.data.is_single())?;
         }
         Ok(out)
     }
@@ -293,13 +336,8 @@ impl PyRotation {
     #[staticmethod]
     fn from_mrp(py: Python<'_>, mrp: &Bound<'_, PyAny>) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_mrp";
-        let arr = float_array(mrp, None, CTX)?;
-        let shape = lead(arr.shape(), &[3], CTX)?.to_vec();
-        let s = with_t!(arr.dt(), T => {
-            let p: &[[T; 3]] = packed(T::farr(&arr).unwrap());
-            out_q::<T>(py, &shape, CTX, |o| batch::from_mrp(p, o))?
-        });
-        Ok(PyRotation { s })
+        let what = format!("{CTX}: mrp");
+        dispatch_floats!(any_floats(mrp, None, &what)?, a => from_vectors(py, &a, CTX, &what, |v, o| batch::from_mrp(v, o)))
     }
 
     /// as_mrp() -> ndarray
@@ -308,10 +346,7 @@ impl PyRotation {
     /// quaternion (``s ≥ 0``), ``(..., 3)``: of the two shadow sets ``p`` and ``−p/|p|²`` the
     /// one with ``|p| ≤ 1`` (``|p| = 1`` exactly at θ = π).
     fn as_mrp<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        with_t!(self.s.dt(), T => {
-            let v = T::view(&self.s).unwrap();
-            Ok(out_array::<T, [T; 3]>(py, v.shape, &[3], "Rotation.as_mrp", |o| batch::to_mrp(v.data, o))?.into_any())
-        })
+        dispatch!(&self.data, b => array(py, "Rotation.as_mrp", b.shape(), &[3], |o| batch::to_mrp(b.items(), o)))
     }
 
     /// from_gibbs(gibbs) -> Rotation
@@ -321,13 +356,8 @@ impl PyRotation {
     #[staticmethod]
     fn from_gibbs(py: Python<'_>, gibbs: &Bound<'_, PyAny>) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_gibbs";
-        let arr = float_array(gibbs, None, CTX)?;
-        let shape = lead(arr.shape(), &[3], CTX)?.to_vec();
-        let s = with_t!(arr.dt(), T => {
-            let g: &[[T; 3]] = packed(T::farr(&arr).unwrap());
-            out_q::<T>(py, &shape, CTX, |o| batch::from_gibbs(g, o))?
-        });
-        Ok(PyRotation { s })
+        let what = format!("{CTX}: gibbs");
+        dispatch_floats!(any_floats(gibbs, None, &what)?, a => from_vectors(py, &a, CTX, &what, |v, o| batch::from_gibbs(v, o)))
     }
 
     /// as_gibbs() -> ndarray
@@ -336,12 +366,7 @@ impl PyRotation {
     /// same for ``q`` and ``−q``). A 180° rotation (``s = 0``) has none: ``ValueError``
     /// naming the first such element.
     fn as_gibbs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        with_t!(self.s.dt(), T => {
-            let v = T::view(&self.s).unwrap();
-            // the core's message names its own function, to_gibbs: name ours
-            let res = out_array::<T, [T; 3]>(py, v.shape, &[3], "Rotation.as_gibbs", |o| batch::to_gibbs(v.data, o));
-            Ok(res.map_err(|e| PyValueError::new_err(e.value(py).to_string().replacen("to_gibbs: ", "", 1)))?.into_any())
-        })
+        dispatch!(&self.data, b => array(py, "Rotation.as_gibbs", b.shape(), &[3], |o| batch::to_gibbs(b.items(), o)))
     }
 
     /// from_two_vectors(a, b) -> Rotation
@@ -356,17 +381,17 @@ impl PyRotation {
     #[staticmethod]
     fn from_two_vectors(py: Python<'_>, a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_two_vectors";
-        let dt = pick_dt(&[Some(a), Some(b)]);
-        let (xa, xb) = (float_array(a, dt, &format!("{CTX}: a"))?, float_array(b, dt, &format!("{CTX}: b"))?);
-        let sa = lead(xa.shape(), &[3], &format!("{CTX}: a"))?.to_vec();
-        let sb = lead(xb.shape(), &[3], &format!("{CTX}: b"))?.to_vec();
-        let shape = broadcast(&[&sa, &sb], CTX)?;
-        let s = with_t!(xa.dt(), T => {
-            let (pa, pb): (&[[T; 3]], &[[T; 3]]) = (packed(T::farr(&xa).unwrap()), packed(T::farr(&xb).unwrap()));
-            let (ea, eb) = (expand(pa, &sa, &shape), expand(pb, &sb, &shape));
-            out_q::<T>(py, &shape, CTX, |o| batch::from_two_vectors(&ea, &eb, o))?
-        });
-        Ok(PyRotation { s })
+        fn typed<T: Elem>(py: Python<'_>, a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>) -> PyResult<PyRotation> {
+            let (wa, wb) = (format!("{CTX}: a"), format!("{CTX}: b"));
+            let (xa, xb) = (floats::<T>(a, &wa)?, floats::<T>(b, &wb)?);
+            let (sa, sb) = (xa.lead(&[3], &wa)?, xb.lead(&[3], &wb)?);
+            let (shape, ea, eb) = pair(CTX, (xa.rows::<3>()?, &sa), (xb.rows::<3>()?, &sb))?;
+            Ok(wrap(quats(py, CTX, &shape, |o| batch::from_two_vectors(&ea, &eb, o))?))
+        }
+        match precision_of(&[Some(a), Some(b)]) {
+            Precision::F64 => typed::<f64>(py, a, b),
+            Precision::F32 => typed::<f32>(py, a, b),
+        }
     }
 
     /// align_vectors(a, b, weights=None) -> (Rotation, float)
@@ -378,7 +403,8 @@ impl PyRotation {
     /// top eigenvector of his 4×4 ``K``): always a proper rotation (det +1), mirrored data
     /// included, and exact for half turns. One pair (or one non-zero weight) has no unique
     /// answer: then the shortest arc from ``b`` to ``a`` (``from_two_vectors(b, a)``).
-    /// ``ValueError`` when the vectors do not determine the rotation (all parallel, say).
+    /// ``ValueError`` when the vectors do not determine the rotation (all parallel, say),
+    /// or for a bad vector or weight, naming its index.
     #[staticmethod]
     #[pyo3(signature = (a, b, weights = None))]
     fn align_vectors<'py>(
@@ -388,49 +414,55 @@ impl PyRotation {
         weights: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<(Self, Bound<'py, PyAny>)> {
         const CTX: &str = "Rotation.align_vectors";
-        let weights = weights.filter(|w| !w.is_none());
-        let dt = pick_dt(&[Some(a), Some(b), weights]);
-        let (xa, xb) = (float_array(a, dt, &format!("{CTX}: a"))?, float_array(b, dt, &format!("{CTX}: b"))?);
-        let dt = xa.dt();
-        let vecs = |x: &FArr<'_>, name: &str| -> PyResult<usize> {
-            let l = lead(x.shape(), &[3], &format!("{CTX}: {name}"))?;
-            match l {
+        fn count_vectors<T: Elem>(x: &Floats<'_, T>, name: &str) -> PyResult<usize> {
+            match x.lead(&[3], &format!("{CTX}: {name}"))?.as_slice() {
                 [] => Ok(1),
                 [n] => Ok(*n),
                 _ => Err(PyValueError::new_err(format!(
                     "{CTX}: {name}: expected an array of shape (N, 3) or (3,), got shape {}",
-                    fmt_shape(x.shape())
+                    format_shape(x.shape())
                 ))),
             }
-        };
-        let (na, nb) = (vecs(&xa, "a")?, vecs(&xb, "b")?);
-        if na != nb {
-            return Err(PyValueError::new_err(format!("{CTX}: a has {na} vectors and b has {nb}; they must pair up")));
         }
-        let xw = match weights {
-            Some(w) => {
-                let w = float_array(w, Some(dt), &format!("{CTX}: weights"))?;
-                let ok = match w.shape() {
-                    [] => na == 1,
-                    [n] => *n == na,
-                    _ => false,
-                };
-                if !ok {
-                    return Err(PyValueError::new_err(format!(
-                        "{CTX}: weights must have shape ({na},), one per vector pair, got shape {}",
-                        fmt_shape(w.shape())
-                    )));
-                }
-                Some(w)
+        fn typed<'py, T: Elem>(py: Python<'py>, a: &Bound<'py, PyAny>, b: &Bound<'py, PyAny>, weights: Option<&Bound<'py, PyAny>>) -> PyResult<(PyRotation, Bound<'py, PyAny>)> {
+            let (xa, xb) = (floats::<T>(a, &format!("{CTX}: a"))?, floats::<T>(b, &format!("{CTX}: b"))?);
+            let (na, nb) = (count_vectors(&xa, "a")?, count_vectors(&xb, "b")?);
+            if na != nb {
+                return Err(PyValueError::new_err(format!("{CTX}: a has {na} vectors and b has {nb}; they must pair up")));
             }
-            None => None,
-        };
-        with_t!(dt, T => {
-            let (pa, pb): (&[[T; 3]], &[[T; 3]]) = (packed(T::farr(&xa).unwrap()), packed(T::farr(&xb).unwrap()));
-            let pw: Option<&[T]> = xw.as_ref().map(|w| T::farr(w).unwrap());
-            let (r, rssd) = run(py, na, || Rotation::align_vectors(pa, pb, pw)).map_err(|e| err(CTX, &[], e))?;
-            Ok((PyRotation { s: T::wrap_one(r.to_array()) }, rssd.to_py(py)?))
-        })
+            check_finite(xa.values()?, 3, &[na], &format!("{CTX}: a"))?;
+            check_finite(xb.values()?, 3, &[nb], &format!("{CTX}: b"))?;
+            let xw = match weights {
+                Some(w) => {
+                    let w = floats::<T>(w, &format!("{CTX}: weights"))?;
+                    let ok = match w.shape() {
+                        [] => na == 1,
+                        [n] => *n == na,
+                        _ => false,
+                    };
+                    if !ok {
+                        return Err(PyValueError::new_err(format!(
+                            "{CTX}: weights must have shape ({na},), one per vector pair, got shape {}",
+                            format_shape(w.shape())
+                        )));
+                    }
+                    Some(w)
+                }
+                None => None,
+            };
+            let (pa, pb) = (xa.rows::<3>()?, xb.rows::<3>()?);
+            let pw: Option<&[T]> = match &xw {
+                Some(w) => Some(w.values()?),
+                None => None,
+            };
+            let (r, rssd) = run(py, na, || Rotation::align_vectors(pa, pb, pw)).map_err(|e| core_error(CTX, &[na], e))?;
+            Ok((wrap(Batch::one(r.to_array())), rssd.to_py(py)?))
+        }
+        let weights = weights.filter(|w| !w.is_none());
+        match precision_of(&[Some(a), Some(b), weights]) {
+            Precision::F64 => typed::<f64>(py, a, b, weights),
+            Precision::F32 => typed::<f32>(py, a, b, weights),
+        }
     }
 
     /// mean(weights=None, axis=None) -> Rotation
@@ -448,55 +480,66 @@ impl PyRotation {
     #[pyo3(signature = (weights = None, axis = None))]
     fn mean(&self, py: Python<'_>, weights: Option<&Bound<'_, PyAny>>, axis: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         const CTX: &str = "Rotation.mean";
-        let shape = self.s.shape().to_vec();
+        let shape = self.data.shape().to_vec();
         let nd = shape.len();
         let reduced = mean_axes(axis, nd, CTX)?;
         let kept: Vec<usize> = (0..nd).filter(|d| !reduced.contains(d)).collect();
         let perm: Vec<usize> = kept.iter().chain(&reduced).copied().collect();
         let out_shape: Vec<usize> = kept.iter().map(|&d| shape[d]).collect();
         let identity = perm.iter().enumerate().all(|(i, &p)| i == p);
-        let dt = self.s.dt();
-        let xw = match weights.filter(|w| !w.is_none()) {
-            Some(w) => Some(float_array(w, Some(dt), &format!("{CTX}: weights"))?),
-            None => None,
-        };
-        let s = with_t!(dt, T => {
-            let v = T::view(&self.s).unwrap();
+        let int_axis = axis.is_some_and(|a| !a.is_none() && a.cast::<PyTuple>().is_err());
+        let weights = weights.filter(|w| !w.is_none());
+        fn typed<T: Elem>(
+            py: Python<'_>,
+            b: &Batch<T>,
+            weights: Option<&Bound<'_, PyAny>>,
+            (shape, reduced, perm, out_shape, identity, int_axis): (&[usize], &[usize], &[usize], &[usize], bool, bool),
+        ) -> PyResult<PyRotation> {
+            let nd = shape.len();
+            let xw = match weights {
+                Some(w) => Some(floats::<T>(w, &format!("{CTX}: weights"))?),
+                None => None,
+            };
             let w: Option<Cow<'_, [T]>> = match &xw {
                 None => None,
                 Some(x) => {
-                    let d = T::farr(x).unwrap();
                     let ws = x.shape();
-                    let along_axis = reduced.len() == 1 && ws.len() == 1 && nd > 1 && ws[0] == shape[reduced[0]]
-                        && axis.is_some_and(|a| !a.is_none() && a.cast::<PyTuple>().is_err());
-                    let wshape: Vec<usize> = if along_axis {
-                        (0..nd).map(|i| if i == reduced[0] { ws[0] } else { 1 }).collect()
-                    } else {
-                        ws.to_vec()
-                    };
-                    let fits = broadcast(&[&wshape, &shape], CTX).is_ok_and(|b| b == shape);
-                    if !fits {
-                        return Err(PyValueError::new_err(format!(
+                    let along_axis = reduced.len() == 1 && ws.len() == 1 && nd > 1 && ws[0] == shape[reduced[0]] && int_axis;
+                    let wshape: Vec<usize> = if along_axis { (0..nd).map(|i| if i == reduced[0] { ws[0] } else { 1 }).collect() } else { ws.to_vec() };
+                    let full = broadcast_to(x.values()?, &wshape, shape).map_err(|_| {
+                        PyValueError::new_err(format!(
                             "{CTX}: weights must have the rotations' shape {} (or broadcast to it{}), got shape {}",
-                            fmt_shape(&shape),
+                            format_shape(shape),
                             if reduced.len() == 1 && nd > 1 { ", or be one weight per element along the axis" } else { "" },
-                            fmt_shape(ws)
+                            format_shape(ws)
+                        ))
+                    })?;
+                    let total = crate::errors::count(CTX, shape)?;
+                    let full: Cow<'_, [T]> = if full.len() == total {
+                        full
+                    } else {
+                        let mut v = vec_with_capacity(CTX, total)?;
+                        v.resize(total, full[0]);
+                        Cow::Owned(v)
+                    };
+                    // name a bad weight by its index among the rotations, before any transposition
+                    if let Some(i) = full.iter().position(|x| !x.is_finite() || *x < T::zero()) {
+                        return Err(PyValueError::new_err(format!(
+                            "{CTX}: weights must be finite and non-negative, but the weight of rotation {} is {}",
+                            crate::errors::index_text(i, shape),
+                            crate::errors::num(full[i].as_f64())
                         )));
                     }
-                    let full = expand(d, &wshape, &shape);
-                    let total: usize = shape.iter().product();
-                    let full: Cow<'_, [T]> = if full.len() == total { full } else { Cow::Owned(vec![full[0]; total]) };
-                    Some(if identity { full } else { Cow::Owned(permuted(&full, &shape, &perm)) })
+                    Some(if identity { full } else { Cow::Owned(permuted(&full, shape, perm, CTX)?) })
                 }
             };
-            let q: Cow<'_, [[T; 4]]> = if identity { Cow::Borrowed(v.data) } else { Cow::Owned(permuted(v.data, &shape, &perm)) };
-            let groups: usize = out_shape.iter().product();
+            let q: Cow<'_, [[T; 4]]> = if identity { Cow::Borrowed(b.items()) } else { Cow::Owned(permuted(b.items(), shape, perm, CTX)?) };
+            let groups = crate::errors::count(CTX, out_shape)?;
             if groups == 0 {
-                out_q::<T>(py, &out_shape, CTX, |_| Ok(()))?
-            } else {
-                out_q::<T>(py, &out_shape, CTX, |o| batch::mean(&q, w.as_deref(), o))?
+                return Ok(wrap(Batch::<T>::new(Vec::new(), out_shape)?));
             }
-        });
-        Ok(PyRotation { s })
+            Ok(wrap(quats(py, CTX, out_shape, |o| batch::mean(&q, w.as_deref(), o))?))
+        }
+        dispatch!(&self.data, b => typed(py, b, weights, (&shape, &reduced, &perm, &out_shape, identity, int_axis)))
     }
 }

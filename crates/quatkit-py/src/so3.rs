@@ -2,27 +2,37 @@
 //! `_core` as `so3_left_jacobian`, …; `python/quatkit/so3.py` re-exports them). The
 //! formulas are in `quatkit::so3`.
 
-use crate::store::*;
-use crate::with_t;
+use crate::dispatch_floats;
+use crate::input::{any_floats, check_finite, Floats};
+use crate::output::array;
+use crate::storage::Elem;
 use pyo3::prelude::*;
 use quatkit::so3::batch;
-use quatkit::Matrix3;
 
-type Kernel<T> = fn(&[[T; 3]], &mut [Matrix3<T>]) -> Result<(), quatkit::Error>;
+/// Which of the four Jacobians.
+#[derive(Clone, Copy)]
+enum Which {
+    Left,
+    Right,
+    LeftInverse,
+    RightInverse,
+}
 
-fn jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, which: u8, ctx: &str) -> PyResult<Bound<'py, PyAny>> {
-    let arr = float_array(rotvec, None, ctx)?;
-    let shape = lead(arr.shape(), &[3], ctx)?.to_vec();
-    with_t!(arr.dt(), T => {
-        let v: &[[T; 3]] = packed(T::farr(&arr).unwrap());
-        let k: Kernel<T> = match which {
-            0 => batch::left_jacobian,
-            1 => batch::right_jacobian,
-            2 => batch::left_jacobian_inv,
-            _ => batch::right_jacobian_inv,
-        };
-        Ok(out_array::<T, Matrix3<T>>(py, &shape, &[3, 3], ctx, |o| k(v, o))?.into_any())
+fn jacobian_typed<'py, T: Elem>(py: Python<'py>, a: &Floats<'_, T>, which: Which, ctx: &str) -> PyResult<Bound<'py, PyAny>> {
+    let what = format!("{ctx}: rotvec");
+    let shape = a.lead(&[3], &what)?;
+    check_finite(a.values()?, 3, &shape, &what)?;
+    let v = a.rows::<3>()?;
+    array(py, ctx, &shape, &[3, 3], |o| match which {
+        Which::Left => batch::left_jacobian(v, o),
+        Which::Right => batch::right_jacobian(v, o),
+        Which::LeftInverse => batch::left_jacobian_inv(v, o),
+        Which::RightInverse => batch::right_jacobian_inv(v, o),
     })
+}
+
+fn jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, which: Which, ctx: &str) -> PyResult<Bound<'py, PyAny>> {
+    dispatch_floats!(any_floats(rotvec, None, &format!("{ctx}: rotvec"))?, a => jacobian_typed(py, &a, which, ctx))
 }
 
 /// left_jacobian(rotvec) -> ndarray
@@ -34,7 +44,7 @@ fn jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>, which: u8, ctx: &s
 #[pyfunction]
 #[pyo3(name = "so3_left_jacobian")]
 pub fn left_jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    jacobian(py, rotvec, 0, "left_jacobian")
+    jacobian(py, rotvec, Which::Left, "so3.left_jacobian")
 }
 
 /// right_jacobian(rotvec) -> ndarray
@@ -45,7 +55,7 @@ pub fn left_jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> PyResu
 #[pyfunction]
 #[pyo3(name = "so3_right_jacobian")]
 pub fn right_jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    jacobian(py, rotvec, 1, "right_jacobian")
+    jacobian(py, rotvec, Which::Right, "so3.right_jacobian")
 }
 
 /// left_jacobian_inv(rotvec) -> ndarray
@@ -56,7 +66,7 @@ pub fn right_jacobian<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> PyRes
 #[pyfunction]
 #[pyo3(name = "so3_left_jacobian_inv")]
 pub fn left_jacobian_inv<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    jacobian(py, rotvec, 2, "left_jacobian_inv")
+    jacobian(py, rotvec, Which::LeftInverse, "so3.left_jacobian_inv")
 }
 
 /// right_jacobian_inv(rotvec) -> ndarray
@@ -66,7 +76,7 @@ pub fn left_jacobian_inv<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> Py
 #[pyfunction]
 #[pyo3(name = "so3_right_jacobian_inv")]
 pub fn right_jacobian_inv<'py>(py: Python<'py>, rotvec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-    jacobian(py, rotvec, 3, "right_jacobian_inv")
+    jacobian(py, rotvec, Which::RightInverse, "so3.right_jacobian_inv")
 }
 
 /// Adds the four Jacobians to the module (as `so3_*`).

@@ -3,16 +3,18 @@
 //! `angular_velocity` and `integrate_angular_velocity`. Every formula is in
 //! `quatkit::trajectory`; this file validates, shapes and hands slices to it.
 
+use crate::errors::{core_error, internal, value_error, vec_with_capacity};
+use crate::input::{check_finite, floats, param, real_scalar, Floats, Precision};
+use crate::output::{numpy_from_flat, to_numpy};
 use crate::rotation::PyRotation;
-use crate::store::*;
-use crate::with_t;
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods};
+use crate::storage::{Batch, Elem, Quats};
+use numpy::PyUntypedArray;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyString, PyTuple};
-use quatkit::trajectory::{self as tr, Boundary, Frame, Interpolator, Order};
-use num_traits::Zero;
 use pyo3::PyClassInitializer;
+use quatkit::batch::shape::format_shape;
+use quatkit::trajectory::{self as tr, Boundary, Frame, Interpolator, Order};
 use quatkit::{Quaternion, Real, Rotation};
 
 type Dyn<T> = Box<dyn Interpolator<T> + Send + Sync>;
@@ -25,31 +27,32 @@ enum Interp {
 
 /// The precisions an interpolator is built in.
 trait IElem: Elem {
-    fn wrap(b: Dyn<Self>) -> Interp;
-    fn get(i: &Interp) -> Option<&Dyn<Self>>;
+    /// The batch of this precision inside `q`, if it has it.
+    fn batch(q: &Quats) -> Option<&Batch<Self>>;
+    fn wrap_interp(b: Dyn<Self>) -> Interp;
 }
 
 impl IElem for f64 {
-    fn wrap(b: Dyn<f64>) -> Interp {
-        Interp::F64(b)
-    }
-    fn get(i: &Interp) -> Option<&Dyn<f64>> {
-        match i {
-            Interp::F64(b) => Some(b),
-            Interp::F32(_) => None,
+    fn batch(q: &Quats) -> Option<&Batch<f64>> {
+        match q {
+            Quats::F64(b) => Some(b),
+            Quats::F32(_) => None,
         }
+    }
+    fn wrap_interp(b: Dyn<f64>) -> Interp {
+        Interp::F64(b)
     }
 }
 
 impl IElem for f32 {
-    fn wrap(b: Dyn<f32>) -> Interp {
-        Interp::F32(b)
-    }
-    fn get(i: &Interp) -> Option<&Dyn<f32>> {
-        match i {
-            Interp::F32(b) => Some(b),
-            Interp::F64(_) => None,
+    fn batch(q: &Quats) -> Option<&Batch<f32>> {
+        match q {
+            Quats::F32(b) => Some(b),
+            Quats::F64(_) => None,
         }
+    }
+    fn wrap_interp(b: Dyn<f32>) -> Interp {
+        Interp::F32(b)
     }
 }
 
@@ -57,42 +60,47 @@ fn rot<T: Elem>(q: [T; 4]) -> Rotation<T> {
     Rotation::from_quaternion_unchecked(Quaternion::from_array(q))
 }
 
-/// The store of a `Rotation` of shape `(n,)`.
-fn rotations_of<'a>(obj: &'a Bound<'_, PyAny>, ctx: &str) -> PyResult<&'a QStore> {
+/// The data of a `Rotation` of shape `(n,)`.
+fn rotations_of<'a>(obj: &'a Bound<'_, PyAny>, ctx: &str) -> PyResult<&'a Quats> {
     let r = obj
         .cast::<PyRotation>()
-        .map_err(|_| PyTypeError::new_err(format!("{ctx}: rotations must be a Rotation of shape (n,), got {}", type_name(obj))))?;
-    let s = &r.get().s;
+        .map_err(|_| PyTypeError::new_err(format!("{ctx}: rotations must be a Rotation of shape (n,), got {}", crate::input::name_of(obj))))?;
+    let s = &r.get().data;
     if s.shape().len() != 1 {
-        return Err(PyValueError::new_err(format!(
-            "{ctx}: rotations must be a Rotation of shape (n,), got shape {}",
-            fmt_shape(s.shape())
-        )));
+        return Err(PyValueError::new_err(format!("{ctx}: rotations must be a Rotation of shape (n,), got shape {}", format_shape(s.shape()))));
     }
     Ok(s)
 }
 
-/// Times `(n,)` in precision `dt` (lists and integers adopt it).
-fn times_of<'py>(obj: &Bound<'py, PyAny>, dt: Option<Dt>, ctx: &str) -> PyResult<FArr<'py>> {
-    let a = float_array(obj, dt, &format!("{ctx}: times"))?;
+/// The keys of a `(n,)` batch as core rotations (the batch holds unit quaternions).
+fn keys_of<T: Elem>(b: &Batch<T>, ctx: &str) -> PyResult<Vec<Rotation<T>>> {
+    let mut v = vec_with_capacity(ctx, b.len())?;
+    v.extend(b.items().iter().map(|&q| rot(q)));
+    Ok(v)
+}
+
+/// Times `(n,)` in precision `T` (lists and integers adopt it), finite.
+fn times_of<'py, T: Elem>(obj: &Bound<'py, PyAny>, ctx: &str) -> PyResult<Floats<'py, T>> {
+    let what = format!("{ctx}: times");
+    let a = floats::<T>(obj, &what)?;
     if a.shape().len() != 1 {
-        return Err(PyValueError::new_err(format!(
-            "{ctx}: times must be a 1-d array, got shape {}",
-            fmt_shape(a.shape())
-        )));
+        return Err(PyValueError::new_err(format!("{what} must be a 1-d array, got shape {}", format_shape(a.shape()))));
     }
+    check_finite(a.values()?, 1, a.shape(), &what)?;
     Ok(a)
 }
 
 /// A vector `[3]` in precision `T`.
 fn vec3_arg<T: Elem>(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<[T; 3]> {
-    let a = float_array(obj, Some(T::DT), what)?;
+    let a = floats::<T>(obj, what)?;
     if a.shape() != [3] {
-        return Err(PyValueError::new_err(format!("{what}: expected 3 numbers (shape (3,)), got shape {}", fmt_shape(a.shape()))));
+        return Err(PyValueError::new_err(format!("{what}: expected 3 numbers (shape (3,)), got shape {}", format_shape(a.shape()))));
     }
-    let d = T::farr(&a).unwrap();
-    check_finite(d, 3, &[], what)?;
-    Ok([d[0], d[1], d[2]])
+    check_finite(a.values()?, 3, &[], what)?;
+    match a.rows::<3>()? {
+        [v] => Ok(*v),
+        _ => Err(internal("a (3,) array is one row")),
+    }
 }
 
 /// A spline end condition: `"natural"`, an angular velocity `[3]`, or a pair
@@ -153,13 +161,38 @@ pub struct PyInterpolator {
     kind: &'static str,
 }
 
-impl PyInterpolator {
-    fn dt(&self) -> Dt {
-        match self.inner {
-            Interp::F64(_) => Dt::F64,
-            Interp::F32(_) => Dt::F32,
+/// Runs `$body` with `$ip` bound to the core interpolator inside an [`Interp`].
+macro_rules! with_interp {
+    ($inner:expr, $ip:ident => $body:expr) => {
+        match $inner {
+            Interp::F64($ip) => $body,
+            Interp::F32($ip) => $body,
         }
-    }
+    };
+}
+
+/// Builds the core interpolator of precision `T` from Python `times` and the key batch.
+fn build_typed<T: IElem>(
+    times: &Bound<'_, PyAny>,
+    b: &Batch<T>,
+    kind: &'static str,
+    spline_ends: Option<(Option<&Bound<'_, PyAny>>, Option<&Bound<'_, PyAny>>)>,
+) -> PyResult<Interp> {
+    let tarr = times_of::<T>(times, kind)?;
+    let ts = tarr.values()?;
+    let keys = keys_of(b, kind)?;
+    let shape = [ts.len()];
+    let e = |e| core_error(kind, &shape, e);
+    let ip: Dyn<T> = match kind {
+        "Slerp" => Box::new(tr::Slerp::new(ts, &keys).map_err(e)?),
+        "Squad" => Box::new(tr::Squad::new(ts, &keys).map_err(e)?),
+        _ => {
+            let (a, z) = spline_ends.unwrap_or((None, None));
+            let (start, end) = (boundary_arg::<T>(a, "start")?, boundary_arg::<T>(z, "end")?);
+            Box::new(tr::RotationSpline::new(ts, &keys, start, end).map_err(e)?)
+        }
+    };
+    Ok(T::wrap_interp(ip))
 }
 
 /// Builds the core interpolator from Python `times` and `rotations`.
@@ -169,51 +202,49 @@ fn build(
     kind: &'static str,
     spline_ends: Option<(Option<&Bound<'_, PyAny>>, Option<&Bound<'_, PyAny>>)>,
 ) -> PyResult<PyInterpolator> {
-    let s = rotations_of(rotations, kind)?;
-    let tarr = times_of(times, Some(s.dt()), kind)?;
-    let inner = with_t!(s.dt(), T => {
-        let ts = T::farr(&tarr).unwrap();
-        let keys: Vec<Rotation<T>> = T::view(s).unwrap().data.iter().map(|&q| rot(q)).collect();
-        let shape = [ts.len()];
-        let b: Dyn<T> = match kind {
-            "Slerp" => Box::new(tr::Slerp::new(ts, &keys).map_err(|e| err(kind, &shape, e))?),
-            "Squad" => Box::new(tr::Squad::new(ts, &keys).map_err(|e| err(kind, &shape, e))?),
-            _ => {
-                let (a, b) = spline_ends.unwrap_or((None, None));
-                let (start, end) = (boundary_arg::<T>(a, "start")?, boundary_arg::<T>(b, "end")?);
-                Box::new(tr::RotationSpline::new(ts, &keys, start, end).map_err(|e| err(kind, &shape, e))?)
-            }
-        };
-        T::wrap(b)
-    });
+    let inner = match rotations_of(rotations, kind)? {
+        Quats::F64(b) => build_typed(times, b, kind, spline_ends)?,
+        Quats::F32(b) => build_typed(times, b, kind, spline_ends)?,
+    };
     Ok(PyInterpolator { inner, kind })
 }
 
-fn call_impl<'py, T: IElem>(
-    me: &PyInterpolator,
-    py: Python<'py>,
-    t: &Bound<'py, PyAny>,
-    order: Order,
-) -> PyResult<Bound<'py, PyAny>> {
-    let ctx = me.kind;
-    let ip = T::get(&me.inner).unwrap();
+/// A zeroed buffer of `n` elements (the interpolators write through `&mut [E]`; their
+/// evaluation costs far more than the fill).
+fn zeroed<E: Copy + Default>(ctx: &str, n: usize) -> PyResult<Vec<E>> {
+    let mut v = vec_with_capacity(ctx, n)?;
+    v.resize(n, E::default());
+    Ok(v)
+}
+
+fn call_typed<'py, T: IElem>(ip: &Dyn<T>, kind: &str, py: Python<'py>, t: &Bound<'py, PyAny>, order: Order) -> PyResult<Bound<'py, PyAny>> {
+    let what = format!("{kind}: t");
     let one;
     let arr;
     let (ts, shape): (&[T], Vec<usize>) = match real_scalar(t) {
-        Some(x) => {
-            one = [T::from_f64(x)];
+        Some(x) if t.cast::<PyUntypedArray>().is_err() => {
+            one = [crate::input::finite_as::<T>(x, &what)?];
             (&one, vec![])
         }
-        None => {
-            arr = float_array(t, Some(T::DT), &format!("{ctx}: t"))?;
-            (T::farr(&arr).unwrap(), arr.shape().to_vec())
+        _ => {
+            arr = floats::<T>(t, &what)?;
+            check_finite(arr.values()?, 1, arr.shape(), &what)?;
+            (arr.values()?, arr.shape().to_vec())
         }
     };
+    let n = ts.len();
+    let run = |e| core_error(kind, &shape, e);
     if order == Order::Rotation {
-        let s = out_q::<T>(py, &shape, ctx, |o| ip.rotations_into(ts, o))?;
-        Ok(Bound::new(py, PyRotation { s })?.into_any())
+        crate::output::check_dims(&shape, &[4])?;
+        let mut out = zeroed::<[T; 4]>(kind, n)?;
+        crate::output::run(py, n, || ip.rotations_into(ts, &mut out)).map_err(run)?;
+        Ok(Bound::new(py, PyRotation { data: T::wrap(Batch::new(out, &shape)?) })?.into_any())
     } else {
-        Ok(out_array::<T, [T; 3]>(py, &shape, &[3], ctx, |o| ip.derivatives_into(ts, order, o))?.into_any())
+        crate::output::check_dims(&shape, &[3])?;
+        let mut out = zeroed::<[T; 3]>(kind, n)?;
+        crate::output::run(py, n, || ip.derivatives_into(ts, order, &mut out)).map_err(run)?;
+        let dims = shape.iter().chain(&[3]).copied().collect();
+        Ok(to_numpy::<T, [T; 3]>(py, out, dims)?.into_any())
     }
 }
 
@@ -224,58 +255,72 @@ impl PyInterpolator {
     /// ``order=0``: the rotations at ``t`` (shape of ``t``); ``order=1``: the angular velocity
     /// (rad/s, world frame), ``order=2``: the angular acceleration (rad/s², world frame),
     /// arrays ``t.shape + (3,)``.
-    #[pyo3(signature = (t, order = 0))]
-    fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>, order: i64) -> PyResult<Bound<'py, PyAny>> {
-        let order = Order::try_from(order).map_err(|e| err(self.kind, &[], e))?;
-        with_t!(self.dt(), T => call_impl::<T>(self, py, t, order))
+    #[pyo3(signature = (t, order = None))]
+    fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>, order: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyAny>> {
+        let order: i64 = match order.filter(|o| !o.is_none()) {
+            Some(o) if o.cast::<pyo3::types::PyBool>().is_err() => o.extract().map_err(|_| {
+                PyTypeError::new_err(format!("{}: order must be 0, 1 or 2, got {}", self.kind, crate::input::name_of(o)))
+            })?,
+            Some(o) => return Err(PyTypeError::new_err(format!("{}: order must be 0, 1 or 2, got {}", self.kind, crate::input::name_of(o)))),
+            None => 0,
+        };
+        let order = Order::try_from(order).map_err(|e| value_error(self.kind, e))?;
+        with_interp!(&self.inner, ip => call_typed(ip, self.kind, py, t, order))
     }
 
     /// The key times ``t₀ < … < tₙ`` (a new array, the interpolator's precision).
     #[getter]
-    fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
-        with_t!(self.dt(), T => PyArray1::from_slice(py, T::get(&self.inner).unwrap().times()).into_any())
+    fn times<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        with_interp!(&self.inner, ip => {
+            let ts = crate::array_base::vec_copy(ip.times(), "times")?;
+            let n = ts.len();
+            Ok(numpy_from_flat(py, ts, vec![n])?.into_any())
+        })
     }
 
     /// The keys as a ``Rotation`` of shape ``(n,)``, with the signs chosen for the shortest
     /// path (``qᵢ·qᵢ₊₁ ≥ 0``, the first as given).
     #[getter]
-    fn rotations(&self, py: Python<'_>) -> PyResult<PyRotation> {
-        with_t!(self.dt(), T => {
-            let keys = T::get(&self.inner).unwrap().keys();
-            let s = out_q::<T>(py, &[keys.len()], self.kind, |o| {
-                for (o, k) in o.iter_mut().zip(keys) {
-                    *o = k.to_array();
-                }
-                Ok(())
-            })?;
-            Ok(PyRotation { s })
-        })
+    fn rotations(&self) -> PyResult<PyRotation> {
+        fn typed<T: IElem>(ip: &Dyn<T>, kind: &str) -> PyResult<PyRotation> {
+            let keys = ip.keys();
+            let mut v = vec_with_capacity(kind, keys.len())?;
+            v.extend(keys.iter().map(|k| k.to_array()));
+            Ok(PyRotation { data: T::wrap(Batch::new(v, &[keys.len()])?) })
+        }
+        with_interp!(&self.inner, ip => typed(ip, self.kind))
     }
 
     /// The precision, ``numpy.float64`` or ``numpy.float32`` (that of the keys).
     #[getter]
     fn dtype<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        dtype_obj(py, self.dt())
+        let name = with_interp!(&self.inner, ip => name_of_precision(ip));
+        crate::input::numpy_attr(py, "dtype")?.call1((name,))
     }
 
     /// The number of keys.
     fn __len__(&self) -> usize {
-        with_t!(self.dt(), T => T::get(&self.inner).unwrap().times().len())
+        with_interp!(&self.inner, ip => ip.times().len())
     }
 
     fn __repr__(&self) -> String {
-        with_t!(self.dt(), T => {
-            let ts = T::get(&self.inner).unwrap().times();
+        with_interp!(&self.inner, ip => {
+            let ts = ip.times();
+            let (a, z) = (ts.first().map(|t| t.as_f64()).unwrap_or(f64::NAN), ts.last().map(|t| t.as_f64()).unwrap_or(f64::NAN));
             format!(
                 "quatkit.{}({} keys, t in [{}, {}], dtype={})",
                 self.kind,
                 ts.len(),
-                ts[0],
-                ts[ts.len() - 1],
-                self.dt().name()
+                crate::errors::num(a),
+                crate::errors::num(z),
+                name_of_precision(ip)
             )
         })
     }
+}
+
+fn name_of_precision<T: IElem>(_: &Dyn<T>) -> &'static str {
+    T::NAME
 }
 
 /// Slerp(times, rotations)
@@ -349,7 +394,7 @@ impl PyRotationSpline {
 }
 
 fn frame_arg(frame: &str, ctx: &str) -> PyResult<Frame> {
-    frame.parse::<Frame>().map_err(|e| err(ctx, &[], e))
+    frame.parse::<Frame>().map_err(|e| value_error(ctx, e))
 }
 
 /// angular_velocity(rotations, times, frame="world") -> ndarray
@@ -361,63 +406,55 @@ fn frame_arg(frame: &str, ctx: &str) -> PyResult<Frame> {
 /// ``"world"`` (``q̇ = ½ ω q``) or ``"body"`` (``q̇ = ½ q ω``). Neighbouring samples must be
 /// less than π apart; the sign of each quaternion does not matter.
 #[pyfunction]
-#[pyo3(signature = (rotations, times, frame = "world"))]
+#[pyo3(signature = (rotations, times, frame = "world".to_string()))]
 pub fn angular_velocity<'py>(
     py: Python<'py>,
     rotations: &Bound<'py, PyAny>,
     times: &Bound<'py, PyAny>,
-    frame: &str,
+    #[pyo3(from_py_with = param::frame)] frame: String,
 ) -> PyResult<Bound<'py, PyAny>> {
     const CTX: &str = "angular_velocity";
-    let s = rotations_of(rotations, CTX)?;
-    let frame = frame_arg(frame, CTX)?;
-    let tarr = times_of(times, Some(s.dt()), CTX)?;
-    with_t!(s.dt(), T => {
-        let ts = T::farr(&tarr).unwrap();
-        let keys: Vec<Rotation<T>> = T::view(s).unwrap().data.iter().map(|&q| rot(q)).collect();
+    let frame = frame_arg(&frame, CTX)?;
+    fn typed<'py, T: Elem>(py: Python<'py>, b: &Batch<T>, times: &Bound<'py, PyAny>, frame: Frame) -> PyResult<Bound<'py, PyAny>> {
+        let tarr = times_of::<T>(times, CTX)?;
+        let ts = tarr.values()?;
+        let keys = keys_of(b, CTX)?;
         let n = keys.len();
-        Ok(out_array::<T, [T; 3]>(py, &[n], &[3], CTX, |o| tr::angular_velocity(ts, &keys, frame, o))?.into_any())
-    })
+        let mut out = zeroed::<[T; 3]>(CTX, n)?;
+        tr::angular_velocity(ts, &keys, frame, &mut out).map_err(|e| core_error(CTX, &[n], e))?;
+        Ok(to_numpy::<T, [T; 3]>(py, out, vec![n, 3])?.into_any())
+    }
+    match rotations_of(rotations, CTX)? {
+        Quats::F64(b) => typed(py, b, times, frame),
+        Quats::F32(b) => typed(py, b, times, frame),
+    }
 }
 
 /// An error from the Python callable (returned unchanged) or from the core.
-enum CbErr {
+enum CallbackError {
     Core(quatkit::Error),
-    Py(PyErr),
+    Python(PyErr),
 }
 
-impl From<quatkit::Error> for CbErr {
+impl From<quatkit::Error> for CallbackError {
     fn from(e: quatkit::Error) -> Self {
-        CbErr::Core(e)
+        CallbackError::Core(e)
     }
 }
 
-/// The value of `omega(t)` as `[3]`.
+/// The value of `omega(t)` as `[3]` in precision `T`: Python numbers adopt it; an array of
+/// the other float precision is a `TypeError` (the dtype rule).
 fn omega_value<T: Elem>(r: &Bound<'_, PyAny>, t: f64) -> PyResult<[T; 3]> {
-    const CTX: &str = "integrate_angular_velocity";
-    let is_array = r.cast::<numpy::PyUntypedArray>().is_ok();
-    if !is_array {
-        if let Ok(a) = r.extract::<[f64; 3]>() {
-            return Ok(a.map(T::from_f64));
-        }
-    }
-    let a = float_array(r, None, &format!("{CTX}: omega({t})"))?;
+    let what = format!("integrate_angular_velocity: omega({})", crate::errors::num(t));
+    let a = floats::<T>(r, &what)?;
     if a.shape() != [3] {
-        return Err(PyValueError::new_err(format!(
-            "{CTX}: omega({t}) must return 3 numbers (shape (3,)), got shape {}",
-            fmt_shape(a.shape())
-        )));
+        return Err(PyValueError::new_err(format!("{what} must return 3 numbers (shape (3,)), got shape {}", format_shape(a.shape()))));
     }
-    Ok(match &a {
-        FArr::F64(x) => {
-            let d = x.as_slice()?;
-            [d[0], d[1], d[2]].map(T::from_f64)
-        }
-        FArr::F32(x) => {
-            let d = x.as_slice()?;
-            [d[0], d[1], d[2]].map(|v| T::from_f64(v as f64))
-        }
-    })
+    check_finite(a.values()?, 3, &[], &what)?;
+    match a.rows::<3>()? {
+        [v] => Ok(*v),
+        _ => Err(internal("a (3,) array is one row")),
+    }
 }
 
 /// integrate_angular_velocity(omega, times, initial=None, frame="world", *, max_step=None) -> Rotation
@@ -431,57 +468,58 @@ fn omega_value<T: Elem>(r: &Bound<'_, PyAny>, t: f64) -> PyResult<[T; 3]> {
 ///   ``q_k Exp(ω_k Δt_k)`` (body); the last sample is not used. Error: rounding only.
 /// * ``omega`` a callable ``omega(t) -> [3]``: the 4th-order Magnus integrator (two Gauss
 ///   points per step, error ``O(h⁴)``), one step per interval of ``times`` or steps of at
-///   most ``max_step``. Exceptions raised by ``omega`` propagate unchanged.
+///   most ``max_step``. Exceptions raised by ``omega`` propagate unchanged; a float array
+///   of the other precision is a ``TypeError``.
 ///
 /// The precision is that of ``initial`` if given, else of ``times`` (float64 for lists).
 #[pyfunction]
-#[pyo3(signature = (omega, times, initial = None, frame = "world", *, max_step = None))]
+#[pyo3(signature = (omega, times, initial = None, frame = "world".to_string(), *, max_step = None))]
 pub fn integrate_angular_velocity(
     py: Python<'_>,
     omega: &Bound<'_, PyAny>,
     times: &Bound<'_, PyAny>,
     initial: Option<&Bound<'_, PyAny>>,
-    frame: &str,
-    max_step: Option<f64>,
+    #[pyo3(from_py_with = param::frame)] frame: String,
+    max_step: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PyRotation> {
     const CTX: &str = "integrate_angular_velocity";
-    let frame = frame_arg(frame, CTX)?;
-    let init: Option<&QStore> = match initial {
-        Some(o) if !o.is_none() => {
+    let frame = frame_arg(&frame, CTX)?;
+    let init: Option<&Quats> = match initial.filter(|o| !o.is_none()) {
+        Some(o) => {
             let r = o.cast::<PyRotation>().map_err(|_| {
-                PyTypeError::new_err(format!("{CTX}: initial must be a single Rotation or None, got {}", type_name(o)))
+                PyTypeError::new_err(format!("{CTX}: initial must be a single Rotation or None, got {}", crate::input::name_of(o)))
             })?;
-            let s = &r.get().s;
+            let s = &r.get().data;
             if !s.is_single() {
-                return Err(PyValueError::new_err(format!(
-                    "{CTX}: initial must be a single Rotation (shape ()), got shape {}",
-                    fmt_shape(s.shape())
-                )));
+                return Err(PyValueError::new_err(format!("{CTX}: initial must be a single Rotation (shape ()), got shape {}", format_shape(s.shape()))));
             }
             Some(s)
         }
-        _ => None,
+        None => None,
     };
-    let tarr = times_of(times, init.map(|s| s.dt()), CTX)?;
-    let dt = tarr.dt();
-    with_t!(dt, T => {
-        let ts = T::farr(&tarr).unwrap();
+    let max_step = match max_step.filter(|m| !m.is_none()) {
+        Some(m) => Some(crate::input::f64_arg(m, "max_step")?),
+        None => None,
+    };
+    fn typed<T: IElem>(omega: &Bound<'_, PyAny>, times: &Bound<'_, PyAny>, init: Option<&Quats>, frame: Frame, max_step: Option<f64>) -> PyResult<PyRotation> {
+        let tarr = times_of::<T>(times, CTX)?;
+        let ts = tarr.values()?;
         let n = ts.len();
-        let q0: Rotation<T> = match init {
-            Some(s) => rot(T::view(s).unwrap().data[0]),
+        let q0 = match init.and_then(T::batch).and_then(Batch::single) {
+            Some(q) => rot(q),
             None => Rotation::identity(),
         };
+        let mut out = zeroed::<[T; 4]>(CTX, n)?;
         if omega.is_callable() {
             let step = match max_step {
-                Some(m) => Some(T::from_f64(m)),
+                Some(m) => Some(crate::input::finite_as::<T>(m, &format!("{CTX}: max_step"))?),
                 None => None,
             };
-            let mut out = vec![[T::zero(); 4]; n];
             let res = tr::try_integrate_angular_velocity_fn(
-                |t: T| -> Result<[T; 3], CbErr> {
+                |t: T| -> Result<[T; 3], CallbackError> {
                     let tf = t.as_f64();
-                    let r = omega.call1((tf,)).map_err(CbErr::Py)?;
-                    omega_value::<T>(&r, tf).map_err(CbErr::Py)
+                    let r = omega.call1((tf,)).map_err(CallbackError::Python)?;
+                    omega_value::<T>(&r, tf).map_err(CallbackError::Python)
                 },
                 ts,
                 q0,
@@ -491,32 +529,38 @@ pub fn integrate_angular_velocity(
             );
             match res {
                 Ok(()) => {}
-                Err(CbErr::Py(e)) => return Err(e),
-                Err(CbErr::Core(e)) => return Err(err(CTX, &[n], e)),
+                Err(CallbackError::Python(e)) => return Err(e),
+                Err(CallbackError::Core(e)) => return Err(core_error(CTX, &[n], e)),
             }
-            let flat: Vec<T> = out.iter().flatten().copied().collect();
-            let arr: Bound<'_, PyArrayDyn<T>> = PyArray1::from_vec(py, flat).reshape(vec![n, 4])?;
-            Ok(PyRotation { s: T::wrap_batch(Batch::adopt(py, arr)?) })
         } else {
             if max_step.is_some() {
-                return Err(PyValueError::new_err(format!(
-                    "{CTX}: max_step applies to a callable omega only (samples are integrated exactly)"
-                )));
+                return Err(PyValueError::new_err(format!("{CTX}: max_step applies to a callable omega only (samples are integrated exactly)")));
             }
-            let warr = float_array(omega, Some(dt), &format!("{CTX}: omega"))?;
+            let what = format!("{CTX}: omega");
+            let warr = floats::<T>(omega, &what)?;
             if warr.shape().len() != 2 || warr.shape()[1] != 3 {
                 return Err(PyValueError::new_err(format!(
-                    "{CTX}: omega must be a callable or an array of shape (len(times), 3) = ({n}, 3), got shape {}",
-                    fmt_shape(warr.shape())
+                    "{what} must be a callable or an array of shape (len(times), 3) = ({n}, 3), got shape {}",
+                    format_shape(warr.shape())
                 )));
             }
-            let w: &[[T; 3]] = packed(T::farr(&warr).unwrap());
-            let s = out_q::<T>(py, &[n], CTX, |o| tr::integrate_angular_velocity(w, ts, q0, frame, o))?;
-            Ok(PyRotation { s })
+            check_finite(warr.values()?, 3, &warr.shape()[..1], &what)?;
+            tr::integrate_angular_velocity(warr.rows::<3>()?, ts, q0, frame, &mut out).map_err(|e| core_error(CTX, &[n], e))?;
         }
-    })
+        Ok(PyRotation { data: T::wrap(Batch::new(out, &[n])?) })
+    }
+    let precision = match init {
+        Some(Quats::F32(_)) => Precision::F32,
+        Some(Quats::F64(_)) => Precision::F64,
+        None if crate::input::is_float32(times) => Precision::F32,
+        None => Precision::F64,
+    };
+    let _ = py;
+    match precision {
+        Precision::F64 => typed::<f64>(omega, times, init, frame, max_step),
+        Precision::F32 => typed::<f32>(omega, times, init, frame, max_step),
+    }
 }
-
 /// Adds the classes and functions of this file to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyInterpolator>()?;

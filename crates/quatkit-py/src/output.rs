@@ -1,0 +1,152 @@
+//! Results: a core kernel runs into a new Rust `Vec` (each element written once, no zero
+//! fill, allocation failure a `MemoryError`; the GIL released for large batches), which
+//! then becomes a [`Batch`] or is handed to NumPy without a copy (NumPy's base object is
+//! the `Vec`'s owner).
+
+use crate::errors::{core_error, count, internal, too_many_dims};
+use crate::storage::{Batch, Elem};
+use numpy::ndarray::{Array, IxDyn};
+use numpy::{Element, PyArray, PyArrayDyn};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use quatkit::batch::Append;
+use quatkit::Error;
+
+/// Batches at least this long run with the GIL released (releasing it costs ~30 ns).
+pub const DETACH_THRESHOLD: usize = 1024;
+
+static MAX_DIMS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+
+/// NumPy's limit on the number of dimensions of an array: 64 from NumPy 2, 32 before.
+pub fn max_dims() -> usize {
+    *MAX_DIMS.get().unwrap_or(&32)
+}
+
+/// Reads NumPy's dimension limit once, at module initialisation.
+pub fn init_max_dims(py: Python<'_>) -> PyResult<()> {
+    static VERSION: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+    let version: String = VERSION.import(py, "numpy", "__version__")?.extract()?;
+    let major: u32 = version.split('.').next().and_then(|m| m.parse().ok()).unwrap_or(1);
+    // a second initialisation (sub-interpreters) reads the same value: ignore it
+    let _ = MAX_DIMS.set(if major >= 2 { 64 } else { 32 });
+    Ok(())
+}
+
+/// `ValueError` unless an array of `shape + tail` fits NumPy's dimension limit.
+pub fn check_dims(shape: &[usize], tail: &[usize]) -> PyResult<()> {
+    if shape.len() + tail.len() > max_dims() {
+        return Err(too_many_dims(shape, tail));
+    }
+    Ok(())
+}
+
+/// Runs `f`, with the GIL released when `n` is large.
+pub fn run<R: Send>(py: Python<'_>, n: usize, f: impl FnOnce() -> R + Send) -> R {
+    if n >= DETACH_THRESHOLD {
+        py.detach(f)
+    } else {
+        f()
+    }
+}
+
+/// The `count(shape)` elements `kernel` appends to a new `Vec`; its errors become Python
+/// exceptions prefixed by `ctx`, with batch indices shown as multi-indices of `shape`.
+pub fn compute<E: Send>(
+    py: Python<'_>,
+    ctx: &str,
+    shape: &[usize],
+    kernel: impl FnOnce(Append<'_, E>) -> Result<(), Error> + Send,
+) -> PyResult<Vec<E>> {
+    let n = count(ctx, shape)?;
+    let mut out = Vec::new();
+    run(py, n, || kernel(Append::new(&mut out, n))).map_err(|e| core_error(ctx, shape, e))?;
+    Ok(out)
+}
+
+/// A flat `Vec` as a NumPy array of `dims` (no copy: the array's base owns the `Vec`).
+pub fn numpy_from_flat<T: Element>(py: Python<'_>, flat: Vec<T>, dims: Vec<usize>) -> PyResult<Bound<'_, PyArrayDyn<T>>> {
+    if dims.len() > max_dims() {
+        return Err(too_many_dims(&dims, &[]));
+    }
+    let arr = Array::from_shape_vec(IxDyn(&dims), flat).map_err(internal)?;
+    Ok(PyArray::from_owned_array(py, arr))
+}
+
+/// `items` (`[T; K]`, matrices, or `T`) as a NumPy array of `dims` (no copy).
+pub fn to_numpy<T: Elem, E: bytemuck::Pod>(py: Python<'_>, items: Vec<E>, dims: Vec<usize>) -> PyResult<Bound<'_, PyArrayDyn<T>>> {
+    let flat: Vec<T> = bytemuck::allocation::try_cast_vec(items).map_err(|(e, _)| internal(e))?;
+    numpy_from_flat(py, flat, dims)
+}
+
+/// A quaternion result of leading `shape`, kept in Rust.
+pub fn quats<T: Elem>(
+    py: Python<'_>,
+    ctx: &str,
+    shape: &[usize],
+    kernel: impl FnOnce(Append<'_, [T; 4]>) -> Result<(), Error> + Send,
+) -> PyResult<Batch<T>> {
+    check_dims(shape, &[4])?;
+    Batch::new(compute(py, ctx, shape, kernel)?, shape)
+}
+
+/// An element of an array result: rows `[T; K]` or 3×3 matrices of a float `T`.
+pub trait Components: bytemuck::Pod + Send {
+    /// The float type of the NumPy array.
+    type Scalar: Elem;
+}
+
+impl<T: Elem> Components for [T; 3] {
+    type Scalar = T;
+}
+
+impl<T: Elem> Components for [T; 4] {
+    type Scalar = T;
+}
+
+impl<T: Elem> Components for [[T; 3]; 3] {
+    type Scalar = T;
+}
+
+/// A result of `shape + tail` (elements `E`: `[T; 3]`, matrices…) as a new NumPy array.
+pub fn array<'py, E: Components>(
+    py: Python<'py>,
+    ctx: &str,
+    shape: &[usize],
+    tail: &[usize],
+    kernel: impl FnOnce(Append<'_, E>) -> Result<(), Error> + Send,
+) -> PyResult<Bound<'py, PyAny>> {
+    check_dims(shape, tail)?;
+    let items = compute(py, ctx, shape, kernel)?;
+    let dims = shape.iter().chain(tail).copied().collect();
+    Ok(to_numpy::<E::Scalar, E>(py, items, dims)?.into_any())
+}
+
+/// A real result of `shape`: a Python scalar for `()`, else a new array.
+pub fn reals<'py, T: Elem>(
+    py: Python<'py>,
+    ctx: &str,
+    shape: &[usize],
+    kernel: impl FnOnce(Append<'_, T>) -> Result<(), Error> + Send,
+) -> PyResult<Bound<'py, PyAny>> {
+    check_dims(shape, &[])?;
+    let items = compute(py, ctx, shape, kernel)?;
+    match items.as_slice() {
+        [x] if shape.is_empty() => x.to_py(py),
+        _ => Ok(numpy_from_flat(py, items, shape.to_vec())?.into_any()),
+    }
+}
+
+/// A boolean result of `shape`: a Python bool for `()`, else a new array.
+pub fn bools<'py>(
+    py: Python<'py>,
+    ctx: &str,
+    shape: &[usize],
+    kernel: impl FnOnce(Append<'_, bool>) -> Result<(), Error> + Send,
+) -> PyResult<Bound<'py, PyAny>> {
+    check_dims(shape, &[])?;
+    let items = compute(py, ctx, shape, kernel)?;
+    match items.as_slice() {
+        [x] if shape.is_empty() => Ok(pyo3::types::PyBool::new(py, *x).to_owned().into_any()),
+        _ => Ok(numpy_from_flat(py, items, shape.to_vec())?.into_any()),
+    }
+}
