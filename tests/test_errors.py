@@ -130,7 +130,7 @@ class TestValues:
             Rotation.identity().apply([bad, 0.0, 0.0])
         m = np.tile(np.eye(3), (3, 1, 1))
         m[2, 1, 1] = bad
-        with pytest.raises(ValueError, match=r"from_matrix: element 2: .*non-finite"):
+        with pytest.raises(ValueError, match=r"from_matrix: matrix: element 2: .*non-finite"):
             Rotation.from_matrix(m)
         with pytest.raises(ValueError, match="non-finite"):
             Rotation.from_rotvec([0.0, bad, 0.0])

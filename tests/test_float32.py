@@ -63,7 +63,12 @@ def test_astype_round_trip(q32):
     r = Rotation.from_quat(q32)
     r64 = r.astype(np.float64)
     assert r64.dtype == np.float64
-    np.testing.assert_array_equal(r64.astype(np.float32).as_quat(), r.as_quat())
+    # a Rotation is unit to 2 ulp of its own dtype: in float64 the float32 data is renormalised,
+    # so the way back may differ by an ulp of float32 (the same rotation to float32 rounding)
+    assert np.all(np.abs(np.linalg.norm(r64.as_quat(), axis=-1) - 1) <= 2 * np.finfo(np.float64).eps)
+    back = r64.astype(np.float32)
+    np.testing.assert_allclose(back.as_quat(), r.as_quat(), rtol=0, atol=2 * np.finfo(np.float32).eps)
+    assert float(back.astype(np.float64).distance(r64)) < 1e-6
     assert Quaternion(q32).astype("float64").dtype == np.float64
 
 

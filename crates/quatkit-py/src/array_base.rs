@@ -22,6 +22,12 @@ pub trait ArrayClass: pyo3::PyClass + Sized {
     fn data(&self) -> &Quats;
     /// An object of this class holding `data` (already valid for the class).
     fn from_data(data: Quats) -> Self;
+    /// `data` brought back to the class invariant after a change of precision (identity
+    /// by default; rotations renormalise, as a unit float32 quaternion is not unit to 2
+    /// float64 ulp).
+    fn after_cast(data: Quats) -> PyResult<Quats> {
+        Ok(data)
+    }
     /// `(callable, args)` that rebuild the object (`__reduce__`); `components` is a copy of
     /// the data as an array `(..., 4)`.
     fn reduce<'py>(py: Python<'py>, components: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>>;
@@ -258,7 +264,8 @@ macro_rules! array_methods {
 
             #[doc = concat!("The same ", $plural, " in another precision (``numpy.float64`` or ``numpy.float32``; values beyond float32's range are a ``ValueError``).")]
             fn astype(&self, dtype: &Bound<'_, PyAny>) -> PyResult<Self> {
-                Ok(<Self as $crate::array_base::ArrayClass>::from_data($crate::array_base::astype_arg($crate::array_base::ArrayClass::data(self), dtype)?))
+                let data = $crate::array_base::astype_arg($crate::array_base::ArrayClass::data(self), dtype)?;
+                Ok(<Self as $crate::array_base::ArrayClass>::from_data(<Self as $crate::array_base::ArrayClass>::after_cast(data)?))
             }
 
             #[doc = concat!("The same ", $plural, " with a new ``shape`` (the same number of elements; one ``-1`` is inferred). No copy.")]

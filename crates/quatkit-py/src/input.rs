@@ -22,13 +22,13 @@ use quatkit::Matrix3;
 /// A NumPy attribute, imported once.
 pub fn numpy_attr<'py>(py: Python<'py>, name: &'static str) -> PyResult<&'py Bound<'py, PyAny>> {
     static ASARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
-    static ASCONTIGUOUS: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+    static ARRAY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
     static FLOAT32: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
     static GENERIC: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
     static DTYPE: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
     let cell = match name {
         "asarray" => &ASARRAY,
-        "ascontiguousarray" => &ASCONTIGUOUS,
+        "array" => &ARRAY,
         "float32" => &FLOAT32,
         "generic" => &GENERIC,
         _ => &DTYPE,
@@ -146,6 +146,11 @@ pub fn is_float32(obj: &Bound<'_, PyAny>) -> bool {
     })
 }
 
+/// `true` for an ndarray of a real dtype (float, integer or boolean).
+pub fn is_real_dtype(obj: &Bound<'_, PyAny>) -> bool {
+    obj.cast::<PyUntypedArray>().is_ok_and(|a| matches!(a.dtype().kind(), b'f' | b'i' | b'u' | b'b'))
+}
+
 /// `obj` as a C-contiguous `T` array, by the dtype rule of this module.
 pub fn floats<'py, T: Elem>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Floats<'py, T>> {
     let py = obj.py();
@@ -172,9 +177,12 @@ pub fn floats<'py, T: Elem>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Flo
     let typed = match contiguous {
         Some(a) => a,
         None => {
+            // a real copy: `ascontiguousarray` keeps a contiguous but misaligned array as it is
             let kw = PyDict::new(py);
             kw.set_item("dtype", T::NAME)?;
-            numpy_attr(py, "ascontiguousarray")?.call((arr,), Some(&kw))?.cast_into::<PyArrayDyn<T>>()?
+            kw.set_item("order", "C")?;
+            kw.set_item("copy", true)?;
+            numpy_attr(py, "array")?.call((arr,), Some(&kw))?.cast_into::<PyArrayDyn<T>>()?
         }
     };
     let array = typed.try_readonly().map_err(|e| PyValueError::new_err(format!("{what}: cannot read the array: {e}")))?;

@@ -32,12 +32,33 @@ pub fn init_max_dims(py: Python<'_>) -> PyResult<()> {
     Ok(())
 }
 
-/// `ValueError` unless an array of `shape + tail` fits NumPy's dimension limit.
+/// `ValueError` unless an array of `shape + tail` fits NumPy's limits: at most
+/// [`max_dims`] dimensions, and (as NumPy's "array is too big") the product of its non-zero
+/// dimensions times 8 bytes within `isize` — even when a zero makes it empty.
 pub fn check_dims(shape: &[usize], tail: &[usize]) -> PyResult<()> {
     if shape.len() + tail.len() > max_dims() {
         return Err(too_many_dims(shape, tail));
     }
+    let bytes = shape.iter().chain(tail).filter(|&&d| d != 0).try_fold(8usize, |n, &d| n.checked_mul(d));
+    if bytes.is_none_or(|b| isize::try_from(b).is_err()) {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "array is too big: shape {} has more elements than an array can hold",
+            quatkit::batch::shape::format_shape(&shape.iter().chain(tail).copied().collect::<Vec<_>>())
+        )));
+    }
     Ok(())
+}
+
+/// rust-numpy builds arrays of at most this many dimensions; beyond, a flat array is
+/// reshaped by NumPy itself (which allows 64).
+const RUST_NUMPY_MAX_DIMS: usize = 32;
+
+/// `arr` (flat, of any size) reshaped to `dims` by NumPy, for `dims.len()` beyond
+/// [`RUST_NUMPY_MAX_DIMS`].
+pub fn reshape_by_numpy<'py, T: Element>(arr: Bound<'py, PyArrayDyn<T>>, dims: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
+    let py = arr.py();
+    let shape = pyo3::types::PyTuple::new(py, dims)?;
+    Ok(arr.call_method1("reshape", (shape,))?.cast_into::<PyArrayDyn<T>>()?)
 }
 
 /// Runs `f`, with the GIL released when `n` is large.
@@ -65,8 +86,11 @@ pub fn compute<E: Send>(
 
 /// A flat `Vec` as a NumPy array of `dims` (no copy: the array's base owns the `Vec`).
 pub fn numpy_from_flat<T: Element>(py: Python<'_>, flat: Vec<T>, dims: Vec<usize>) -> PyResult<Bound<'_, PyArrayDyn<T>>> {
-    if dims.len() > max_dims() {
-        return Err(too_many_dims(&dims, &[]));
+    check_dims(&dims, &[])?;
+    if dims.len() > RUST_NUMPY_MAX_DIMS {
+        let n = flat.len();
+        let arr = PyArray::from_owned_array(py, Array::from_shape_vec(IxDyn(&[n]), flat).map_err(internal)?);
+        return reshape_by_numpy(arr, &dims);
     }
     let arr = Array::from_shape_vec(IxDyn(&dims), flat).map_err(internal)?;
     Ok(PyArray::from_owned_array(py, arr))

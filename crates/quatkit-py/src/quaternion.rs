@@ -222,13 +222,15 @@ impl PyQuaternion {
                     return Ok(PyQuaternion { data: match want { Some(p) => crate::array_base::astype(d, p)?, None => d.clone() } });
                 }
                 let zero_d = a.cast::<PyUntypedArray>().is_ok_and(|arr| arr.ndim() == 0);
-                match real_scalar(a) {
-                    Some(s) if zero_d || a.cast::<PyUntypedArray>().is_err() => {
+                // a 0-d array is read through its one element (a NumPy scalar of its dtype)
+                let scalar = if zero_d { real_scalar(&a.call_method0("item")?).filter(|_| crate::input::is_real_dtype(a)) } else { real_scalar(a) };
+                match scalar {
+                    Some(s) => {
                         let p = want.unwrap_or(if is_float32(a) { Precision::F32 } else { Precision::F64 });
                         real_quaternion(s, p)?
                     }
-                    _ if zero_d => return Err(PyTypeError::new_err("Quaternion: a 0-d array must hold a real number")),
-                    _ => from_components(a, want, "Quaternion")?,
+                    None if zero_d => return Err(PyTypeError::new_err("Quaternion: a 0-d array must hold a real number")),
+                    None => from_components(a, want, "Quaternion")?,
                 }
             }
             [_, _, _, _] => from_parts(&items, want)?,

@@ -157,7 +157,8 @@ fn from_vectors<T: Elem>(
 ) -> PyResult<PyRotation> {
     let shape = a.lead(&[3], what)?;
     let v = a.rows::<3>()?;
-    Ok(wrap(quats(py, ctx, &shape, |o| kernel(v, o))?))
+    let _ = ctx;
+    Ok(wrap(quats(py, what, &shape, |o| kernel(v, o))?))
 }
 
 /// Three angles per rotation, `(..., 3)`, from `kernel` (radians), in degrees if asked.

@@ -50,6 +50,17 @@ impl ArrayClass for PyRotation {
     fn from_data(data: Quats) -> Self {
         PyRotation { data }
     }
+    fn after_cast(data: Quats) -> PyResult<Quats> {
+        fn renormalized<T: Elem>(b: &Batch<T>) -> PyResult<Batch<T>> {
+            let mut v = vec_with_capacity("astype", b.len())?;
+            batch::renormalize(b.items(), Append::new(&mut v, b.len())).map_err(|e| crate::errors::core_error("astype", b.shape(), e))?;
+            Batch::new(v, b.shape())
+        }
+        Ok(match &data {
+            Quats::F64(b) => Quats::F64(renormalized(b)?),
+            Quats::F32(b) => Quats::F32(renormalized(b)?),
+        })
+    }
     fn reduce<'py>(py: Python<'py>, components: Bound<'py, PyAny>) -> PyResult<Bound<'py, PyTuple>> {
         let f = py.import("quatkit._core")?.getattr("_rotation_from_unit")?;
         PyTuple::new(py, [f, PyTuple::new(py, [components])?.into_any()])
@@ -314,7 +325,7 @@ impl PyRotation {
         dispatch_floats!(any_floats(matrix, None, &format!("{CTX}: matrix"))?, a => {
             let shape = a.lead(&[3, 3], &format!("{CTX}: matrix"))?;
             let m = a.matrices()?;
-            Ok(wrap(quats(py, CTX, &shape, |o| if orthogonalize { batch::from_matrix_orthogonalized(m, o) } else { batch::from_matrix(m, o) })?))
+            Ok(wrap(quats(py, &format!("{CTX}: matrix"), &shape, |o| if orthogonalize { batch::from_matrix_orthogonalized(m, o) } else { batch::from_matrix(m, o) })?))
         })
     }
 
@@ -379,7 +390,7 @@ impl PyRotation {
         dispatch_floats!(any_floats(rotvec, None, &format!("{CTX}: rotvec"))?, a => {
             let shape = a.lead(&[3], &format!("{CTX}: rotvec"))?;
             let v = radian_rows(&a, degrees, CTX)?;
-            Ok(wrap(quats(py, CTX, &shape, |o| batch::from_rotvec(&v, o))?))
+            Ok(wrap(quats(py, &format!("{CTX}: rotvec"), &shape, |o| batch::from_rotvec(&v, o))?))
         })
     }
 

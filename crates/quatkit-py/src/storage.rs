@@ -9,10 +9,8 @@
 //!
 //! [`Quats`] is a batch of either precision; [`dispatch!`] runs generic code on it.
 
-use crate::errors::too_many_dims;
-use crate::output::max_dims;
 use numpy::ndarray::{ArrayView, IxDyn};
-use numpy::{Element, PyArrayDyn, PyArrayMethods};
+use numpy::{Element, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 use std::sync::Arc;
@@ -93,9 +91,7 @@ impl<T: Elem> Batch<T> {
                 quatkit::batch::shape::format_shape(shape)
             )));
         }
-        if shape.len() + 1 > max_dims() {
-            return Err(too_many_dims(shape, &[4]));
-        }
+        crate::output::check_dims(shape, &[4])?;
         let items = match items.as_slice() {
             [q] => Items::One(*q),
             _ => Items::Shared(Arc::new(items)),
@@ -115,9 +111,7 @@ impl<T: Elem> Batch<T> {
                 self.len()
             )));
         }
-        if shape.len() + 1 > max_dims() {
-            return Err(too_many_dims(shape, &[4]));
-        }
+        crate::output::check_dims(shape, &[4])?;
         Ok(Batch { items: self.items.clone(), shape: shape.into() })
     }
 
@@ -153,10 +147,11 @@ impl<T: Elem> Batch<T> {
         let mut dims = self.shape.to_vec();
         dims.push(4);
         let arr = match &self.items {
-            Items::One(q) => crate::output::to_numpy(py, q.to_vec(), dims)?,
+            Items::One(q) => crate::output::to_numpy(py, q.to_vec(), dims.clone())?,
             Items::Shared(v) => {
                 let flat: &[T] = v.as_flattened();
-                let view = ArrayView::from_shape(IxDyn(&dims), flat).map_err(crate::errors::internal)?;
+                let view_dims = if dims.len() > 32 { vec![flat.len()] } else { dims.clone() };
+                let view = ArrayView::from_shape(IxDyn(&view_dims), flat).map_err(crate::errors::internal)?;
                 let owner = Bound::new(py, T::share(Arc::clone(v)))?.into_any();
                 // SAFETY: `owner` becomes the base of the array and holds an `Arc` of the
                 // Vec that `view` points into; that Vec is never written, resized or freed
@@ -164,8 +159,11 @@ impl<T: Elem> Batch<T> {
                 unsafe { PyArrayDyn::borrow_from_array(&view, owner) }
             }
         };
-        let readonly = arr.try_readwrite().map_err(crate::errors::internal)?.make_nonwriteable();
-        Ok((*readonly).clone())
+        let readonly = (*arr.try_readwrite().map_err(crate::errors::internal)?.make_nonwriteable()).clone();
+        if readonly.ndim() != dims.len() {
+            return crate::output::reshape_by_numpy(readonly, &dims); // a view of a read-only view
+        }
+        Ok(readonly)
     }
 }
 
