@@ -68,7 +68,7 @@ def test_astype_round_trip(q32):
     assert np.all(np.abs(np.linalg.norm(r64.as_quat(), axis=-1) - 1) <= 2 * np.finfo(np.float64).eps)
     back = r64.astype(np.float32)
     np.testing.assert_allclose(back.as_quat(), r.as_quat(), rtol=0, atol=2 * np.finfo(np.float32).eps)
-    assert float(back.astype(np.float64).distance(r64)) < 1e-6
+    assert np.max(back.astype(np.float64).distance(r64)) < 1e-6
     assert Quaternion(q32).astype("float64").dtype == np.float64
 
 
