@@ -1,4 +1,5 @@
-//! The loops behind every batch function: elementwise maps over slices with 1-or-n
+//! The loops behind every batch function (public so that Rust users and the bindings can
+//! write their own elementwise batch operations): maps over slices with 1-or-n
 //! broadcasting, written to any [`Output`] (on rayon's threads for large batches).
 //!
 //! An input of length 1 is broadcast against the output; any other length must equal the
