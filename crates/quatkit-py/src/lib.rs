@@ -7,7 +7,8 @@
 //! | [`storage`] | [`storage::Batch`]: Rust-owned quaternions + shape; read-only NumPy views |
 //! | [`input`] | Python objects → borrowed float arrays (the dtype rule), numbers, shapes, dtypes |
 //! | [`broadcast`] | NumPy broadcasting of operands, by `quatkit::batch::shape` |
-//! | [`output`] | kernels into new `Vec`s (GIL released), results as `Batch`es or NumPy arrays |
+//! | [`buffer`] | result memory: a `Vec`, or a huge-page memory map for large results |
+//! | [`output`] | kernels into new buffers (GIL released), results as `Batch`es or NumPy arrays |
 //! | [`errors`] | core errors → `ValueError`/`MemoryError`; the bindings' own messages |
 //! | [`array_base`] | the array behaviour every class shares, emitted by `array_methods!` |
 //! | `quaternion`, `rotation` | the `Quaternion` and `Rotation` classes; `lerp`, `nlerp`, `slerp` |
@@ -16,8 +17,8 @@
 //! | `so3` | the SO(3) Jacobians |
 //!
 //! Safety: no panic crosses into Python (allocation failure is `MemoryError`, impossible
-//! shapes `ValueError`); the one `unsafe` expression is the read-only NumPy view in
-//! `storage.rs`, with its SAFETY comment.
+//! shapes `ValueError`); the one `unsafe` expression lends Rust-owned memory to NumPy
+//! (`storage::lend_to_numpy`), with its SAFETY comment.
 
 #![deny(clippy::undocumented_unsafe_blocks)]
 
@@ -25,6 +26,7 @@ use pyo3::prelude::*;
 
 pub mod array_base;
 pub mod broadcast;
+pub mod buffer;
 pub mod errors;
 pub mod input;
 pub mod output;
@@ -44,6 +46,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<rotation::PyRotation>()?;
     m.add_class::<rotation::RotationIterator>()?;
     m.add_class::<storage::SharedBuffer>()?;
+    m.add_class::<buffer::MappedResult>()?;
     representations::register(m)?;
     trajectory::register(m)?;
     so3::register(m)?;

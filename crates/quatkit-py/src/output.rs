@@ -9,7 +9,7 @@ use numpy::ndarray::{Array, IxDyn};
 use numpy::{Element, PyArray, PyArrayDyn};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use quatkit::batch::Append;
+use crate::buffer::{Buffer, BufferError, Dest};
 use quatkit::Error;
 
 /// Batches at least this long run with the GIL released (releasing it costs ~30 ns).
@@ -70,18 +70,19 @@ pub fn run<R: Send>(py: Python<'_>, n: usize, f: impl FnOnce() -> R + Send) -> R
     }
 }
 
-/// The `count(shape)` elements `kernel` appends to a new `Vec`; its errors become Python
-/// exceptions prefixed by `ctx`, with batch indices shown as multi-indices of `shape`.
-pub fn compute<E: Send>(
+/// The `count(shape)` elements `kernel` writes, in a new [`Buffer`]; its errors become
+/// Python exceptions prefixed by `ctx`, with batch indices shown as multi-indices of `shape`.
+pub fn compute<E: bytemuck::Pod + Send>(
     py: Python<'_>,
     ctx: &str,
     shape: &[usize],
-    kernel: impl FnOnce(Append<'_, E>) -> Result<(), Error> + Send,
-) -> PyResult<Vec<E>> {
+    kernel: impl FnOnce(Dest<'_, E>) -> Result<(), Error> + Send,
+) -> PyResult<Buffer<E>> {
     let n = count(ctx, shape)?;
-    let mut out = Vec::new();
-    run(py, n, || kernel(Append::new(&mut out, n))).map_err(|e| core_error(ctx, shape, e))?;
-    Ok(out)
+    run(py, n, || Buffer::fill(ctx, n, kernel)).map_err(|e| match e {
+        BufferError::Memory(e) => e,
+        BufferError::Kernel(e) => core_error(ctx, shape, e),
+    })
 }
 
 /// A flat `Vec` as a NumPy array of `dims` (no copy: the array's base owns the `Vec`).
@@ -97,9 +98,9 @@ pub fn numpy_from_flat<T: Element>(py: Python<'_>, flat: Vec<T>, dims: Vec<usize
 }
 
 /// `items` (`[T; K]`, matrices, or `T`) as a NumPy array of `dims` (no copy).
-pub fn to_numpy<T: Elem, E: bytemuck::Pod>(py: Python<'_>, items: Vec<E>, dims: Vec<usize>) -> PyResult<Bound<'_, PyArrayDyn<T>>> {
-    let flat: Vec<T> = bytemuck::allocation::try_cast_vec(items).map_err(|(e, _)| internal(e))?;
-    numpy_from_flat(py, flat, dims)
+pub fn to_numpy<T: Elem, E: bytemuck::Pod>(py: Python<'_>, items: impl Into<Buffer<E>>, dims: Vec<usize>) -> PyResult<Bound<'_, PyArrayDyn<T>>> {
+    check_dims(&dims, &[])?;
+    items.into().into_numpy::<T>(py, dims)
 }
 
 /// A quaternion result of leading `shape`, kept in Rust.
@@ -107,7 +108,7 @@ pub fn quats<T: Elem>(
     py: Python<'_>,
     ctx: &str,
     shape: &[usize],
-    kernel: impl FnOnce(Append<'_, [T; 4]>) -> Result<(), Error> + Send,
+    kernel: impl FnOnce(Dest<'_, [T; 4]>) -> Result<(), Error> + Send,
 ) -> PyResult<Batch<T>> {
     check_dims(shape, &[4])?;
     Batch::new(compute(py, ctx, shape, kernel)?, shape)
@@ -137,7 +138,7 @@ pub fn array<'py, E: Components>(
     ctx: &str,
     shape: &[usize],
     tail: &[usize],
-    kernel: impl FnOnce(Append<'_, E>) -> Result<(), Error> + Send,
+    kernel: impl FnOnce(Dest<'_, E>) -> Result<(), Error> + Send,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_dims(shape, tail)?;
     let items = compute(py, ctx, shape, kernel)?;
@@ -150,13 +151,13 @@ pub fn reals<'py, T: Elem>(
     py: Python<'py>,
     ctx: &str,
     shape: &[usize],
-    kernel: impl FnOnce(Append<'_, T>) -> Result<(), Error> + Send,
+    kernel: impl FnOnce(Dest<'_, T>) -> Result<(), Error> + Send,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_dims(shape, &[])?;
     let items = compute(py, ctx, shape, kernel)?;
     match items.as_slice() {
         [x] if shape.is_empty() => x.to_py(py),
-        _ => Ok(numpy_from_flat(py, items, shape.to_vec())?.into_any()),
+        _ => Ok(items.into_numpy::<T>(py, shape.to_vec())?.into_any()),
     }
 }
 
@@ -165,10 +166,12 @@ pub fn bools<'py>(
     py: Python<'py>,
     ctx: &str,
     shape: &[usize],
-    kernel: impl FnOnce(Append<'_, bool>) -> Result<(), Error> + Send,
+    kernel: impl FnOnce(Dest<'_, bool>) -> Result<(), Error> + Send,
 ) -> PyResult<Bound<'py, PyAny>> {
     check_dims(shape, &[])?;
-    let items = compute(py, ctx, shape, kernel)?;
+    let n = count(ctx, shape)?;
+    let mut items = Vec::new(); // one byte an element: a Vec suffices
+    run(py, n, || kernel(Dest::Append(quatkit::batch::Append::new(&mut items, n)))).map_err(|e| core_error(ctx, shape, e))?;
     match items.as_slice() {
         [x] if shape.is_empty() => Ok(pyo3::types::PyBool::new(py, *x).to_owned().into_any()),
         _ => Ok(numpy_from_flat(py, items, shape.to_vec())?.into_any()),

@@ -2,6 +2,7 @@
 //! float32, with the Hamilton algebra. Every formula is in `quatkit::batch::algebra`.
 
 use crate::array_base::{vec_copy, ArrayClass};
+use crate::buffer::Dest;
 use crate::broadcast::pair;
 use crate::errors::{internal, mixed_precision};
 use crate::input::{any_floats, check_finite, dtype_arg, finite_as, is_float32, real_scalar, Floats, Precision, Reals};
@@ -13,7 +14,7 @@ use numpy::{PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyEllipsis, PySlice, PyTuple};
-use quatkit::batch::{algebra, Append};
+use quatkit::batch::algebra;
 use quatkit::Error;
 
 /// Quaternion(w, x, y, z, *, dtype=None) or Quaternion(components, *, dtype=None)
@@ -81,7 +82,7 @@ impl Op {
 fn quat_op<T: Elem>(py: Python<'_>, op: Op, x: &Batch<T>, y: &Batch<T>) -> PyResult<Batch<T>> {
     let ctx = op.context();
     let (shape, a, b) = pair(ctx, (x.items(), x.shape()), (y.items(), y.shape()))?;
-    quats(py, ctx, &shape, |o: Append<'_, [T; 4]>| match op {
+    quats(py, ctx, &shape, |o: Dest<'_, [T; 4]>| match op {
         Op::Add => algebra::add(&a, &b, o),
         Op::Sub => algebra::sub(&a, &b, o),
         Op::Mul => algebra::mul(&a, &b, o),
@@ -93,7 +94,7 @@ fn quat_op<T: Elem>(py: Python<'_>, op: Op, x: &Batch<T>, y: &Batch<T>) -> PyRes
 fn real_op<T: Elem>(py: Python<'_>, op: Op, reflected: bool, q: &Batch<T>, s: &Reals<'_, T>) -> PyResult<Batch<T>> {
     let ctx = op.context();
     let (shape, a, r) = pair(ctx, (q.items(), q.shape()), (s.values()?, s.shape()))?;
-    quats(py, ctx, &shape, |o: Append<'_, [T; 4]>| match (op, reflected) {
+    quats(py, ctx, &shape, |o: Dest<'_, [T; 4]>| match (op, reflected) {
         (Op::Add, _) => algebra::add_real(&a, &r, o),
         (Op::Sub, false) => algebra::sub_real(&a, &r, o),
         (Op::Sub, true) => algebra::real_sub(&r, &a, o),
@@ -140,7 +141,7 @@ fn unary<T: Elem>(
     py: Python<'_>,
     b: &Batch<T>,
     ctx: &str,
-    k: impl Fn(&[[T; 4]], Append<'_, [T; 4]>) -> Result<(), Error> + Send + Sync,
+    k: impl Fn(&[[T; 4]], Dest<'_, [T; 4]>) -> Result<(), Error> + Send + Sync,
 ) -> PyResult<Quats> {
     Ok(T::wrap(quats(py, ctx, b.shape(), |o| k(b.items(), o))?))
 }

@@ -4,6 +4,7 @@
 //! `PyRotation` (pyo3's `multiple-pymethods`); every formula is in `quatkit`, these methods
 //! only validate, shape and hand slices to `quatkit::batch`.
 
+use crate::buffer::Dest;
 use crate::broadcast::pair;
 use crate::errors::{core_error, value_error, vec_with_capacity};
 use crate::input::{any_floats, check_finite, floats, is_float32, param, Floats, Precision};
@@ -153,7 +154,7 @@ fn from_vectors<T: Elem>(
     a: &Floats<'_, T>,
     ctx: &str,
     what: &str,
-    kernel: impl Fn(&[[T; 3]], batch::Append<'_, [T; 4]>) -> Result<(), quatkit::Error> + Send + Sync,
+    kernel: impl Fn(&[[T; 3]], Dest<'_, [T; 4]>) -> Result<(), quatkit::Error> + Send + Sync,
 ) -> PyResult<PyRotation> {
     let shape = a.lead(&[3], what)?;
     let v = a.rows::<3>()?;
@@ -167,12 +168,12 @@ fn euler_like<'py, T: Elem>(
     ctx: &str,
     b: &Batch<T>,
     degrees: bool,
-    kernel: impl FnOnce(batch::Append<'_, [T; 3]>) -> Result<(), quatkit::Error> + Send,
+    kernel: impl FnOnce(Dest<'_, [T; 3]>) -> Result<(), quatkit::Error> + Send,
 ) -> PyResult<Bound<'py, PyAny>> {
     crate::output::check_dims(b.shape(), &[3])?;
     let mut angles = crate::output::compute(py, ctx, b.shape(), kernel)?;
     if degrees {
-        angles.iter_mut().for_each(|e| *e = e.map(|c| c.to_degrees()));
+        angles.as_mut_slice().iter_mut().for_each(|e| *e = e.map(|c| c.to_degrees()));
     }
     let dims = b.shape().iter().chain(&[3]).copied().collect();
     Ok(crate::output::to_numpy::<T, [T; 3]>(py, angles, dims)?.into_any())

@@ -5,6 +5,7 @@
 //! (the core's rotation-returning kernels guarantee it; unpickling checks it).
 
 use crate::array_base::ArrayClass;
+use crate::buffer::Dest;
 use crate::broadcast::{pair, triple};
 use crate::errors::{internal, mixed_precision, vec_with_capacity};
 use crate::input::{any_floats, check_finite, dtype_arg, floats, param, shape_arg, Floats, Precision, Reals};
@@ -419,7 +420,7 @@ impl PyRotation {
         let shape = optional_shape(shape, CTX)?;
         fn typed<T: Elem>(py: Python<'_>, shape: &[usize]) -> PyResult<PyRotation> {
             let one = Rotation::<T>::identity().to_array();
-            Ok(wrap(quats(py, CTX, shape, |o: Append<'_, [T; 4]>| o.write_each(|_| one))?))
+            Ok(wrap(quats(py, CTX, shape, |o: Dest<'_, [T; 4]>| o.write_each(|_| one))?))
         }
         match dtype_arg(dtype, CTX)?.unwrap_or(Precision::F64) {
             Precision::F64 => typed::<f64>(py, &shape),
@@ -507,7 +508,7 @@ impl PyRotation {
                     let out = crate::output::compute(py, CTX, &[], |o| {
                         if inverse { batch::apply_inverse(&[q], &[p], o) } else { batch::apply(&[q], &[p], o) }
                     })?;
-                    return Ok(PyArray1::from_slice(py, out.as_flattened()).into_any());
+                    return Ok(PyArray1::from_slice(py, out.as_slice().as_flattened()).into_any());
                 }
             }
         }

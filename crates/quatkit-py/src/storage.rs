@@ -10,7 +10,8 @@
 //! [`Quats`] is a batch of either precision; [`dispatch!`] runs generic code on it.
 
 use numpy::ndarray::{ArrayView, IxDyn};
-use numpy::{Element, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use crate::buffer::Buffer;
+use numpy::{Element, PyArrayDyn, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyFloat;
 use std::sync::Arc;
@@ -22,7 +23,7 @@ pub trait Elem: quatkit::Real + Element + bytemuck::Pod {
     /// The batch as a [`Quats`].
     fn wrap(b: Batch<Self>) -> Quats;
     /// The buffer as a [`SharedBuffer`] (the base object of NumPy views).
-    fn share(items: Arc<Vec<[Self; 4]>>) -> SharedBuffer;
+    fn share(items: Arc<Buffer<[Self; 4]>>) -> SharedBuffer;
     /// A Python scalar: `float` for float64, `numpy.float32` for float32.
     fn to_py(self, py: Python<'_>) -> PyResult<Bound<'_, PyAny>>;
 }
@@ -32,7 +33,7 @@ impl Elem for f64 {
     fn wrap(b: Batch<f64>) -> Quats {
         Quats::F64(b)
     }
-    fn share(items: Arc<Vec<[f64; 4]>>) -> SharedBuffer {
+    fn share(items: Arc<Buffer<[f64; 4]>>) -> SharedBuffer {
         SharedBuffer { _items: SharedItems::F64(items) }
     }
     fn to_py(self, py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
@@ -45,7 +46,7 @@ impl Elem for f32 {
     fn wrap(b: Batch<f32>) -> Quats {
         Quats::F32(b)
     }
-    fn share(items: Arc<Vec<[f32; 4]>>) -> SharedBuffer {
+    fn share(items: Arc<Buffer<[f32; 4]>>) -> SharedBuffer {
         SharedBuffer { _items: SharedItems::F32(items) }
     }
     fn to_py(self, py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
@@ -59,7 +60,7 @@ enum Items<T> {
     /// A batch of one element (of any shape of size 1), stored inline.
     One([T; 4]),
     /// Any other batch: shared, never written.
-    Shared(Arc<Vec<[T; 4]>>),
+    Shared(Arc<Buffer<[T; 4]>>),
 }
 
 /// Quaternions of one precision with a shape: the data of a `Quaternion` or `Rotation`.
@@ -82,7 +83,8 @@ impl<T: Elem> Batch<T> {
     /// # Errors
     /// `ValueError` if the counts differ or the shape has more dimensions than NumPy allows
     /// for the components array `shape + (4,)`.
-    pub fn new(items: Vec<[T; 4]>, shape: &[usize]) -> PyResult<Self> {
+    pub fn new(items: impl Into<Buffer<[T; 4]>>, shape: &[usize]) -> PyResult<Self> {
+        let items: Buffer<[T; 4]> = items.into();
         let n = crate::errors::count("quaternions", shape)?;
         if n != items.len() {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
@@ -119,7 +121,7 @@ impl<T: Elem> Batch<T> {
     pub fn items(&self) -> &[[T; 4]] {
         match &self.items {
             Items::One(q) => std::slice::from_ref(q),
-            Items::Shared(v) => v,
+            Items::Shared(v) => v.as_slice(),
         }
     }
 
@@ -147,23 +149,16 @@ impl<T: Elem> Batch<T> {
         let mut dims = self.shape.to_vec();
         dims.push(4);
         let arr = match &self.items {
-            Items::One(q) => crate::output::to_numpy(py, q.to_vec(), dims.clone())?,
+            Items::One(q) => {
+                let copy = crate::output::to_numpy(py, q.to_vec(), dims)?;
+                (*copy.try_readwrite().map_err(crate::errors::internal)?.make_nonwriteable()).clone()
+            }
             Items::Shared(v) => {
-                let flat: &[T] = v.as_flattened();
-                let view_dims = if dims.len() > 32 { vec![flat.len()] } else { dims.clone() };
-                let view = ArrayView::from_shape(IxDyn(&view_dims), flat).map_err(crate::errors::internal)?;
                 let owner = Bound::new(py, T::share(Arc::clone(v)))?.into_any();
-                // SAFETY: `owner` becomes the base of the array and holds an `Arc` of the
-                // Vec that `view` points into; that Vec is never written, resized or freed
-                // while an `Arc` to it lives, so the data outlives the array.
-                unsafe { PyArrayDyn::borrow_from_array(&view, owner) }
+                lend_to_numpy(v.as_slice().as_flattened(), &dims, owner, false)?
             }
         };
-        let readonly = (*arr.try_readwrite().map_err(crate::errors::internal)?.make_nonwriteable()).clone();
-        if readonly.ndim() != dims.len() {
-            return crate::output::reshape_by_numpy(readonly, &dims); // a view of a read-only view
-        }
-        Ok(readonly)
+        Ok(arr)
     }
 }
 
@@ -218,6 +213,28 @@ impl Quats {
     }
 }
 
+/// `flat` as a NumPy array of `dims` whose base object is `owner`, which owns `flat`'s
+/// memory and keeps it in place while it lives. `writeable = false` for shared data (the
+/// array, and for more than rust-numpy's 32 dimensions the flat array NumPy reshapes, are
+/// made read-only before Python sees them); `true` only where the array is the memory's
+/// sole user (a result handed to the caller). The one `unsafe` of the bindings.
+pub fn lend_to_numpy<'py, T: Element>(flat: &[T], dims: &[usize], owner: Bound<'py, PyAny>, writeable: bool) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
+    let wide = dims.len() > 32;
+    let view_dims = if wide { vec![flat.len()] } else { dims.to_vec() };
+    let view = ArrayView::from_shape(IxDyn(&view_dims), flat).map_err(crate::errors::internal)?;
+    // SAFETY: `owner` becomes the array's base object and owns the memory `view` points into
+    // (a `SharedBuffer`'s `Arc` or a `MappedResult`'s map), which is not moved, resized or
+    // freed while `owner` lives, and is written only through this array when `writeable`.
+    let mut arr = unsafe { PyArrayDyn::borrow_from_array(&view, owner) };
+    if !writeable {
+        arr = (*arr.try_readwrite().map_err(crate::errors::internal)?.make_nonwriteable()).clone();
+    }
+    if wide {
+        arr = crate::output::reshape_by_numpy(arr, dims)?;
+    }
+    Ok(arr)
+}
+
 /// The owner of a shared quaternion buffer, set as the base object of the read-only NumPy
 /// views of it: it keeps the data alive and offers no buffer protocol.
 #[pyclass(module = "quatkit._core", frozen, name = "_SharedBuffer")]
@@ -228,6 +245,6 @@ pub struct SharedBuffer {
 /// The buffer a [`SharedBuffer`] keeps alive (held, never read: dropping it frees the data).
 #[allow(dead_code)]
 enum SharedItems {
-    F64(Arc<Vec<[f64; 4]>>),
-    F32(Arc<Vec<[f32; 4]>>),
+    F64(Arc<Buffer<[f64; 4]>>),
+    F32(Arc<Buffer<[f32; 4]>>),
 }

@@ -1,0 +1,141 @@
+//! Result buffers: where a kernel's output lives, owned by Rust.
+//!
+//! Small results are a `Vec` filled by [`Append`] (each element written once, no zero fill).
+//! Large ones (from 4 MiB, NumPy's own threshold) are an anonymous memory map advised to
+//! use transparent huge pages, as NumPy does for its arrays: the OS hands out pages that
+//! are already zero — so the kernel can write them in place without a fill pass — and a
+//! 2 MiB page costs one fault where 4 KiB pages cost 512 (measured: ~12× fewer faults per
+//! 10⁶-element compose). Both allocate fallibly: failure is a `MemoryError`.
+
+use crate::errors::out_of_memory;
+use memmap2::MmapMut;
+use pyo3::prelude::*;
+use quatkit::batch::{Append, Output};
+use quatkit::Error;
+use std::marker::PhantomData;
+
+/// From this size on, results get a huge-page memory map (NumPy: `1 << 22`).
+const MAP_THRESHOLD_BYTES: usize = 1 << 22;
+
+/// The elements of a result: a `Vec`, or a memory map holding `len` of them.
+pub enum Buffer<E> {
+    /// A small result.
+    Heap(Vec<E>),
+    /// A large result: `len` elements at the start of `map`.
+    Mapped { map: MmapMut, len: usize, element: PhantomData<E> },
+}
+
+impl<E: bytemuck::Pod> Buffer<E> {
+    /// A buffer from a `Vec` (for results built element by element).
+    pub fn from_vec(v: Vec<E>) -> Self {
+        Buffer::Heap(v)
+    }
+
+    /// The elements.
+    pub fn as_slice(&self) -> &[E] {
+        match self {
+            Buffer::Heap(v) => v,
+            // the map is page-aligned and holds at least `len` elements (see `fill`)
+            Buffer::Mapped { map, len, .. } => &bytemuck::cast_slice(&map[..])[..*len],
+        }
+    }
+
+    /// The elements, to change in place (results are post-processed before anyone sees them).
+    pub fn as_mut_slice(&mut self) -> &mut [E] {
+        match self {
+            Buffer::Heap(v) => v,
+            Buffer::Mapped { map, len, .. } => &mut bytemuck::cast_slice_mut(&mut map[..])[..*len],
+        }
+    }
+
+    /// The number of elements.
+    pub fn len(&self) -> usize {
+        self.as_slice().len()
+    }
+
+    /// `n` elements written by `kernel`, in a buffer of the right kind for their size.
+    ///
+    /// # Errors
+    /// `MemoryError` if the memory cannot be had; the kernel's own errors as `Err(Ok(e))`.
+    pub fn fill(ctx: &str, n: usize, kernel: impl FnOnce(Dest<'_, E>) -> Result<(), Error>) -> Result<Self, BufferError> {
+        let bytes = n.checked_mul(size_of::<E>()).ok_or_else(|| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+        if bytes < MAP_THRESHOLD_BYTES {
+            let mut v = Vec::new();
+            kernel(Dest::Append(Append::new(&mut v, n))).map_err(BufferError::Kernel)?;
+            return Ok(Buffer::Heap(v));
+        }
+        let mut map = MmapMut::map_anon(bytes).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+        #[cfg(target_os = "linux")]
+        {
+            // advisory only: without transparent huge pages the map works with small pages
+            let _ = map.advise(memmap2::Advice::HugePage);
+        }
+        let slots: &mut [E] = bytemuck::try_cast_slice_mut(&mut map[..]).map_err(|e| BufferError::Memory(crate::errors::internal(e)))?;
+        kernel(Dest::Slice(slots)).map_err(BufferError::Kernel)?;
+        Ok(Buffer::Mapped { map, len: n, element: PhantomData })
+    }
+}
+
+impl<E> From<Vec<E>> for Buffer<E> {
+    fn from(v: Vec<E>) -> Self {
+        Buffer::Heap(v)
+    }
+}
+
+/// The owner of a large result handed to NumPy: the base object of its array, keeping the
+/// memory map alive (no buffer protocol, so NumPy cannot resize it).
+#[pyclass(module = "quatkit._core", frozen, name = "_MappedResult")]
+pub struct MappedResult {
+    _map: MmapMut,
+}
+
+impl<E: bytemuck::Pod> Buffer<E> {
+    /// The buffer as a NumPy array of `dims` (no copy): a `Vec` is handed over, a memory map
+    /// is lent to an array whose base owns it.
+    pub fn into_numpy<'py, T: numpy::Element + bytemuck::Pod>(self, py: Python<'py>, dims: Vec<usize>) -> PyResult<Bound<'py, numpy::PyArrayDyn<T>>> {
+        match self {
+            Buffer::Heap(v) => {
+                let flat: Vec<T> = bytemuck::allocation::try_cast_vec(v).map_err(|(e, _)| crate::errors::internal(e))?;
+                crate::output::numpy_from_flat(py, flat, dims)
+            }
+            Buffer::Mapped { map, len, .. } => {
+                let n = len * size_of::<E>() / size_of::<T>();
+                let owner = Bound::new(py, MappedResult { _map: map })?;
+                let flat: &[T] = &bytemuck::try_cast_slice(&owner.get()._map[..]).map_err(crate::errors::internal)?[..n];
+                crate::storage::lend_to_numpy(flat, &dims, owner.clone().into_any(), true)
+            }
+        }
+    }
+}
+
+/// Why [`Buffer::fill`] failed.
+pub enum BufferError {
+    /// The memory could not be allocated (a Python `MemoryError`).
+    Memory(PyErr),
+    /// The kernel failed.
+    Kernel(Error),
+}
+
+/// Where a kernel writes: appended to a new `Vec`, or in place over zeroed pages.
+pub enum Dest<'a, E> {
+    /// New elements of a `Vec`.
+    Append(Append<'a, E>),
+    /// The (zero-initialised) elements of a memory map.
+    Slice(&'a mut [E]),
+}
+
+impl<E: Send> Output<E> for Dest<'_, E> {
+    fn len(&self) -> usize {
+        match self {
+            Dest::Append(a) => a.len(),
+            Dest::Slice(s) => s.len(),
+        }
+    }
+
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> E + Sync + Send) -> Result<(), Error> {
+        match self {
+            Dest::Append(a) => a.write_each_with(init, f),
+            Dest::Slice(s) => s.write_each_with(init, f),
+        }
+    }
+}
