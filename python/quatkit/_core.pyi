@@ -8,7 +8,7 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
-__all__ = ["__version__", "Quaternion", "Rotation", "_Iter", "lerp", "nlerp", "slerp", "_rotation_from_unit", "GimbalLockWarning",
+__all__ = ["__version__", "Quaternion", "Rotation", "QuaternionIterator", "RotationIterator", "_SharedBuffer", "_MappedResult", "lerp", "nlerp", "slerp", "_rotation_from_unit", "GimbalLockWarning",
            "Interpolator", "Slerp", "Squad", "RotationSpline", "angular_velocity", "integrate_angular_velocity",
            "so3_left_jacobian", "so3_right_jacobian", "so3_left_jacobian_inv", "so3_right_jacobian_inv"]
 
@@ -93,8 +93,11 @@ class Rotation:
     """Rotations of any shape, stored as unit quaternions (scalar first), float64 or float32."""
 
     __array_ufunc__: None
+    __hash__: None  # type: ignore[assignment]
 
     def __new__(cls, quat: _ArrayLike | Quaternion, *, scalar_first: bool = True) -> Rotation: ...
+    def __eq__(self, other: object, /) -> _BoolOrArray: ...  # type: ignore[override]
+    def __ne__(self, other: object, /) -> _BoolOrArray: ...  # type: ignore[override]
     def __rmul__(self, other: Any, /) -> Any: ...
     @staticmethod
     def from_quat(quat: _ArrayLike | Quaternion, *, scalar_first: bool = True) -> Rotation: ...
@@ -222,7 +225,21 @@ def so3_left_jacobian_inv(rotvec: _ArrayLike) -> npt.NDArray[_Float]: ...
 def so3_right_jacobian_inv(rotvec: _ArrayLike) -> npt.NDArray[_Float]: ...
 
 @final
-class _Iter:
-    def __iter__(self) -> _Iter: ...
-    def __next__(self) -> Any: ...
+class QuaternionIterator:
+    def __iter__(self) -> QuaternionIterator: ...
+    def __next__(self) -> Quaternion: ...
     def __length_hint__(self) -> int: ...
+
+@final
+class RotationIterator:
+    def __iter__(self) -> RotationIterator: ...
+    def __next__(self) -> Rotation: ...
+    def __length_hint__(self) -> int: ...
+
+@final
+class _SharedBuffer:
+    """The base object of the read-only NumPy views of a Quaternion's or Rotation's data."""
+
+@final
+class _MappedResult:
+    """The base object of a large result array (memory-mapped, huge pages)."""

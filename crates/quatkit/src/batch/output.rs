@@ -22,7 +22,7 @@
 
 use crate::error::Error;
 use rayon::prelude::*;
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// From this many elements on, work is split across rayon's threads (its start-up costs
 /// ~12–15 µs here, about 30k quaternion products).
@@ -141,23 +141,30 @@ impl<O: Send> Output<O> for Append<'_, O> {
 /// Runs `f(i)?` for every output element. On failure the error of the *lowest* failing
 /// index, wrapped by [`Error::at`], whichever thread found it; failed elements are written
 /// as `O::default()` and the output is not to be used.
+///
+/// The hot loop only notes the lowest failing index (an atomic `fetch_min`, on the error
+/// path alone); the error itself is made afterwards by evaluating `f` there once more (`f` is
+/// a pure function of its index), so the loop carries no error value and stays tight.
 pub(crate) fn try_fill<O: Send + Default>(
     out: impl Output<O>,
     f: impl Fn(usize) -> Result<O, Error> + Sync + Send,
 ) -> Result<(), Error> {
-    let first: Mutex<Option<Error>> = Mutex::new(None);
-    out.write_each(|i| {
-        f(i).unwrap_or_else(|e| {
-            // a poisoned lock only means another thread panicked while recording: keep going
-            let mut slot = first.lock().unwrap_or_else(|p| p.into_inner());
-            if slot.as_ref().and_then(Error::index).is_none_or(|j| i < j) {
-                *slot = Some(e.at(i));
-            }
+    let first = AtomicUsize::new(usize::MAX);
+    out.write_each(|i| match f(i) {
+        Ok(o) => o,
+        Err(_) => {
+            first.fetch_min(i, Ordering::Relaxed);
             O::default()
-        })
+        }
     })?;
-    match first.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        Some(e) => Err(e),
-        None => Ok(()),
+    match first.into_inner() {
+        usize::MAX => Ok(()),
+        i => Err(match f(i) {
+            Err(e) => e.at(i),
+            Ok(_) => Error::InvalidArgument {
+                what: "batch",
+                message: format!("element {i} failed once and not when evaluated again (the function is not pure)"),
+            },
+        }),
     }
 }
