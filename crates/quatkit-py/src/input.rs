@@ -389,3 +389,14 @@ impl<'py, T: Elem> Reals<'py, T> {
         }
     }
 }
+
+/// Angles (or rotation-vector components) in radians: `values` as they are, or converted from
+/// degrees into a new buffer (`MemoryError` if it cannot be allocated).
+pub fn radians<'a, T: Elem>(values: &'a [T], degrees: bool, ctx: &str) -> PyResult<std::borrow::Cow<'a, [T]>> {
+    if !degrees {
+        return Ok(std::borrow::Cow::Borrowed(values));
+    }
+    let mut v = crate::errors::vec_with_capacity(ctx, values.len())?;
+    v.extend(values.iter().map(|x| x.to_radians()));
+    Ok(std::borrow::Cow::Owned(v))
+}

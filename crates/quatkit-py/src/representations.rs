@@ -7,7 +7,7 @@
 use crate::buffer::Dest;
 use crate::broadcast::pair;
 use crate::errors::{core_error, value_error, vec_with_capacity};
-use crate::input::{any_floats, check_finite, floats, is_float32, param, Floats, Precision};
+use crate::input::{radians, any_floats, check_finite, floats, is_float32, param, Floats, Precision};
 use crate::output::{array, quats, run};
 use crate::rotation::PyRotation;
 use crate::storage::{Batch, Elem};
@@ -34,16 +34,6 @@ pyo3::create_exception!(
 /// Adds what this file defines besides `Rotation`'s methods to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("GimbalLockWarning", m.py().get_type::<GimbalLockWarning>())
-}
-
-/// Angles in radians: `values` as they are, or converted from degrees.
-fn radians<'a, T: Elem>(values: &'a [T], degrees: bool, ctx: &str) -> PyResult<Cow<'a, [T]>> {
-    if !degrees {
-        return Ok(Cow::Borrowed(values));
-    }
-    let mut v = vec_with_capacity(ctx, values.len())?;
-    v.extend(values.iter().map(|x| x.to_radians()));
-    Ok(Cow::Owned(v))
 }
 
 fn parse_seq(seq: &str, ctx: &str) -> PyResult<EulerSequence> {

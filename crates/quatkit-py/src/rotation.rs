@@ -8,7 +8,7 @@ use crate::array_base::ArrayClass;
 use crate::buffer::Dest;
 use crate::broadcast::{pair, triple};
 use crate::errors::{internal, mixed_precision, vec_with_capacity};
-use crate::input::{any_floats, check_finite, dtype_arg, floats, param, shape_arg, Floats, Precision, Reals};
+use crate::input::{radians, any_floats, check_finite, dtype_arg, floats, param, shape_arg, Floats, Precision, Reals};
 use crate::output::{array, bools, quats, reals};
 use crate::quaternion::PyQuaternion;
 use crate::storage::{Batch, Elem, Quats};
@@ -97,17 +97,7 @@ macro_rules! same_precision {
     };
 }
 
-/// Angles (or rotation vectors) in radians: `values` as they are, or converted from degrees.
-fn radians<'a, T: Elem>(values: &'a [T], degrees: bool, ctx: &str) -> PyResult<Cow<'a, [T]>> {
-    if !degrees {
-        return Ok(Cow::Borrowed(values));
-    }
-    let mut v = vec_with_capacity(ctx, values.len())?;
-    v.extend(values.iter().map(|x| x.to_radians()));
-    Ok(Cow::Owned(v))
-}
-
-/// `[..., 3]` rows in radians (see [`radians`]).
+/// `[..., 3]` rows in radians (see [`crate::input::radians`]).
 fn radian_rows<'a, T: Elem>(a: &'a Floats<'_, T>, degrees: bool, ctx: &str) -> PyResult<Cow<'a, [[T; 3]]>> {
     if !degrees {
         return Ok(Cow::Borrowed(a.rows::<3>()?));
