@@ -83,8 +83,10 @@ pub enum Error {
     },
     /// Key or sample times that are not strictly increasing (unsorted or repeated).
     #[error(
-        "{what}: times must be strictly increasing, but times[{index}] = {value} does not \
-         come after times[{previous_index}] = {previous}"
+        "{what}: times must be strictly increasing, but times[{index}] = {} does not \
+         come after times[{previous_index}] = {}",
+        num(.value),
+        num(.previous)
     )]
     TimesNotIncreasing {
         /// What was being built.
@@ -111,7 +113,12 @@ pub enum Error {
         found: usize,
     },
     /// An evaluation time outside the interval an interpolator is defined on.
-    #[error("{what}: time {t} is outside the keyframe range [{start}, {end}] (no extrapolation)")]
+    #[error(
+        "{what}: time {} is outside the keyframe range [{}, {}] (no extrapolation)",
+        num(.t),
+        num(.start),
+        num(.end)
+    )]
     TimeOutOfRange {
         /// What was being evaluated.
         what: &'static str,
@@ -131,6 +138,15 @@ pub enum Error {
         iterations: usize,
         /// How far it got, why this may happen and what to do.
         hint: String,
+    },
+    /// A finite input whose true result is beyond the range of the floating-point type (it
+    /// would be ±∞, or NaN from ∞ − ∞): reported instead of returning a non-finite value.
+    #[error("{what}: the result overflows (its magnitude is beyond the largest finite float) for {value}")]
+    Overflow {
+        /// What was being computed.
+        what: &'static str,
+        /// The input (or the quantity) that overflows, printed.
+        value: String,
     },
     /// A buffer that could not be allocated (the size, in bytes, that was asked for).
     #[error("out of memory: cannot allocate {bytes} bytes")]
@@ -172,11 +188,81 @@ impl Error {
     }
 }
 
+/// A number as error messages print it: the shortest digits that read back as the same
+/// value, in exponent form when it is very large or very small (`1e308`, `5e-324`, `0.25`,
+/// `-1`), never the 309 digits of `1e308` that `{}` alone gives.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Num<T>(pub T);
+
+impl<T: crate::Real> core::fmt::Display for Num<T> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let x = self.0;
+        let a = x.abs();
+        if !x.is_finite() || a == T::zero() || (a >= T::lit(1e-5) && a < T::lit(1e16)) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:e}")
+        }
+    }
+}
+
+/// [`Num`] of a field, for the `#[error]` attributes.
+fn num(x: &f64) -> Num<f64> {
+    Num(*x)
+}
+
+/// `[a, b, c]` with each entry printed as [`Num`].
+pub(crate) fn nums<T: crate::Real>(xs: &[T]) -> String {
+    let parts: Vec<String> = xs.iter().map(|&x| Num(x).to_string()).collect();
+    format!("[{}]", parts.join(", "))
+}
+
 /// `Ok(())` when every value is finite, otherwise `Error::NonFinite` naming `what`.
 pub(crate) fn check_finite<T: crate::Real>(what: &'static str, values: &[T]) -> Result<(), Error> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(Error::NonFinite { what, value: format!("{values:?}") })
+        Err(Error::NonFinite { what, value: nums(values) })
+    }
+}
+
+/// `Ok(())` when every value of `values`, the element `name[index]` of a list, is finite;
+/// otherwise `Error::NonFinite` naming it: `"weights[1] = NaN"`, `"b[2] = [0, NaN, 1]"`.
+pub(crate) fn check_finite_element<T: crate::Real>(what: &'static str, name: &str, index: usize, values: &[T]) -> Result<(), Error> {
+    if values.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    let value = if values.len() == 1 { Num(values[0]).to_string() } else { nums(values) };
+    Err(Error::NonFinite { what, value: format!("{name}[{index}] = {value}") })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_print_short() {
+        let cases: [(f64, &str); 10] = [
+            (1e308, "1e308"),
+            (5e-324, "5e-324"),
+            (0.25, "0.25"),
+            (-1.0, "-1"),
+            (0.0, "0"),
+            (1.5, "1.5"),
+            (-1.7e308, "-1.7e308"),
+            (1e-7, "1e-7"),
+            (123456.5, "123456.5"),
+            (f64::NAN, "NaN"),
+        ];
+        for (x, want) in cases {
+            assert_eq!(Num(x).to_string(), want);
+        }
+        assert_eq!(Num(0.1f32).to_string(), "0.1");
+        assert_eq!(Num(3e38f32).to_string(), "3e38");
+        let e = Error::TimesNotIncreasing { what: "Slerp", index: 1, previous_index: 0, value: 0.0, previous: 1e308 };
+        assert_eq!(e.to_string(), "Slerp: times must be strictly increasing, but times[1] = 0 does not come after times[0] = 1e308");
+        let e = Error::TimeOutOfRange { what: "Slerp", t: -1e300, start: 0.0, end: 1.0 };
+        assert_eq!(e.to_string(), "Slerp: time -1e300 is outside the keyframe range [0, 1] (no extrapolation)");
+        assert_eq!(check_finite("t", &[1e308, f64::INFINITY]).unwrap_err().to_string(), "t: the input has a non-finite component (NaN or infinity): [1e308, inf]");
     }
 }

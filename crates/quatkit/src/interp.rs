@@ -11,7 +11,8 @@
 //!   for nearly equal inputs, and no division by a small `sin Ω` (on the shortest path
 //!   `Ω ≤ π/2`, so nearly opposite rotations are well-conditioned too).
 
-use crate::error::Error;
+use crate::error::{Error, Num};
+use crate::quaternion::Quaternion;
 use crate::convert::rotvec::log_unit;
 use crate::metric::aligned;
 use crate::real::Real;
@@ -23,28 +24,42 @@ impl<T: Real> Rotation<T> {
     /// (`q1 ≈ −q0`, the same rotation) `f` nearly vanishes around `h = 1/2` and the result
     /// swings through a long detour: that is the lecture's Lerp, use `nlerp`/`slerp` instead.
     ///
+    /// Any finite `h` works (far outside `[0, 1]` too: the blend is normalised overflow-safely),
+    /// and the result is unit to 2 ulp.
+    ///
     /// # Errors
     /// [`Error::ZeroQuaternion`] where `f = 0`: `q1 = −q0` at `h = 1/2`. Use
     /// [`nlerp`](Self::nlerp) or [`slerp`](Self::slerp), which take the shortest path.
+    /// [`Error::NonFinite`] where `f` is not finite (a non-finite `h`).
     pub fn lerp(self, other: Self, h: T) -> Result<Self, Error> {
-        let f = self.quaternion().lerp(other.quaternion(), h);
-        let n = f.norm();
-        if n == T::zero() {
-            return Err(Error::ZeroQuaternion { what: "lerp (q1 = -q0 at h = 1/2)" });
+        let f = blend(self.quaternion(), other.quaternion(), h);
+        if !f.is_finite() {
+            return Err(Error::NonFinite { what: "lerp", value: format!("h = {}", Num(h)) });
         }
-        Ok(Rotation::from_quaternion_unchecked(f / n))
+        match f.unit_or_none() {
+            Some(u) => Ok(Rotation::from_quaternion_unchecked(u)),
+            None => Err(Error::ZeroQuaternion { what: "lerp (q1 = -q0 at h = 1/2)" }),
+        }
     }
 
-    /// Normalised linear interpolation on the shortest path. Never fails: after the flip,
-    /// `‖f‖ ≥ 1/√2` for `h ∈ [0, 1]`.
+    /// Normalised linear interpolation on the shortest path, unit to 2 ulp. Never fails for a
+    /// finite `h`: after the flip, `‖f‖ ≥ 1/√2` for `h ∈ [0, 1]`, and outside it `f` is zero
+    /// only where `q0 = q1` (then the result is `q0`).
     pub fn nlerp(self, other: Self, h: T) -> Self {
         let (q0, q1) = aligned(self, other);
-        let f = q0.lerp(q1, h);
-        Rotation::from_quaternion_unchecked(f / f.norm())
+        let f = blend(q0, q1, h);
+        match f.is_finite().then(|| f.unit_or_none()).flatten() {
+            Some(u) => Rotation::from_quaternion_unchecked(u),
+            None if f.is_finite() => Rotation::from_quaternion_unchecked(q0),
+            None => Rotation::from_quaternion_unchecked(f),
+        }
     }
 
     /// Spherical linear interpolation on the shortest path, `h ∈ [0, 1]` (other `h`
-    /// extrapolate along the same great circle). `slerp(r0, r1, 0) = r0` exactly.
+    /// extrapolate along the same great circle). `slerp(r0, r1, 0) = r0` and
+    /// `slerp(r0, r1, 1) = ±r1` exactly; the result is unit to 2 ulp for every finite `h`,
+    /// `slerp(identity, r, 1e300)` included (far outside `[−4, 5]` the form
+    /// `q0 cos(hΩ) + u sin(hΩ)`, one angle, replaces the two sine weights, which would cancel).
     ///
     /// ```
     /// use quatkit::Rotation;
@@ -52,14 +67,28 @@ impl<T: Real> Rotation<T> {
     /// let b = Rotation::from_axis_angle([0.0, 0.0, 1.0], 2.0).unwrap();
     /// let mid = a.slerp(b, 0.25);
     /// assert!((mid.angle() - 0.5).abs() < 1e-15);
+    /// assert!(a.slerp(b, 1e300).norm_error().abs() <= 2.0 * f64::EPSILON);
     /// ```
     pub fn slerp(self, other: Self, h: T) -> Self {
         let (q0, q1) = aligned(self, other);
+        if h == T::zero() {
+            return Rotation::from_quaternion_unchecked(q0);
+        }
+        if h == T::one() {
+            return Rotation::from_quaternion_unchecked(q1);
+        }
         // Ω: the angle between q0 and q1 as 4-vectors, half the rotation angle between them.
-        let omega = T::lit(2.0) * (q0 - q1).norm().atan2((q0 + q1).norm());
+        let d = q1 - q0;
+        let omega = T::lit(2.0) * d.norm().atan2((q0 + q1).norm());
+        if omega == T::zero() {
+            return Rotation::from_quaternion_unchecked(q0);
+        }
+        if h < T::lit(-4.0) || h > T::lit(5.0) {
+            return Rotation::from_product(far_slerp(q0, d, omega, h));
+        }
         let g = T::one() - h;
         let (w0, w1) = if omega > T::lit(0.01) {
-            // divisions, not a reciprocal: w0 is exactly 1 at h = 0
+            // divisions, not a reciprocal
             let s = omega.sin();
             ((g * omega).sin() / s, (h * omega).sin() / s)
         } else {
@@ -67,7 +96,7 @@ impl<T: Real> Rotation<T> {
             let s = omega.sinc();
             (g * (g * omega).sinc() / s, h * (h * omega).sinc() / s)
         };
-        Rotation::from_quaternion_unchecked(q0 * w0 + q1 * w1)
+        Rotation::from_product(q0 * w0 + q1 * w1)
     }
 
     /// Slerp in the lecture's power form, `(q1 q0*)^h q0`, evaluated through the rotation
@@ -80,6 +109,42 @@ impl<T: Real> Rotation<T> {
         let delta = log_unit(q1 * q0.conj());
         let step = Rotation::from_rotvec_unchecked([delta[0] * h, delta[1] * h, delta[2] * h]);
         step * Rotation::from_quaternion_unchecked(q0)
+    }
+}
+
+/// `q0 (1 − h) + q1 h`, overflow-safe for huge `|h|`: then `q0 + (q1 − q0) h` scaled by 2^-k.
+#[inline]
+fn blend<T: Real>(q0: Quaternion<T>, q1: Quaternion<T>, h: T) -> Quaternion<T> {
+    let f = q0.lerp(q1, h);
+    if f.is_finite() || !h.is_finite() {
+        return f;
+    }
+    // |h| near the largest float: (1 − h) or the sum overflows; the direction of the blend is
+    // that of (q0 + (q1 − q0) h)/|h| = q0/|h| + (q1 − q0) sign(h)
+    let d = q1 - q0;
+    d * h.signum() + q0 / h.abs()
+}
+
+/// Slerp for `h` far outside `[0, 1]`: `q0 cos(hΩ) + u sin(hΩ)` with the unit tangent
+/// `u = (q1 − q0 cos Ω)/sin Ω = (d + 2 sin²(Ω/2) q0)/sin Ω` (`d = q1 − q0`, `0 < Ω ≤ π/2`), one
+/// angle `hΩ` for both weights (the sine-weights form takes two, which stop cancelling
+/// exactly when `h` is large). `hΩ` is halved, then doubled back, if it overflows.
+#[cold]
+fn far_slerp<T: Real>(q0: Quaternion<T>, d: Quaternion<T>, omega: T, h: T) -> Quaternion<T> {
+    let s_half = (omega * T::lit(0.5)).sin();
+    let u = (d + q0 * (T::lit(2.0) * s_half * s_half)) / omega.sin();
+    let x = h * omega;
+    let (s, c) = if x.is_finite() {
+        x.sin_cos()
+    } else {
+        let (s, c) = (h * T::lit(0.5) * omega).sin_cos();
+        (T::lit(2.0) * s * c, (c - s) * (c + s))
+    };
+    let r = q0 * c + u * s;
+    if r.is_finite() {
+        r.unit_or_none().unwrap_or(q0)
+    } else {
+        r // an infinite h
     }
 }
 

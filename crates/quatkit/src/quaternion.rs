@@ -5,7 +5,7 @@
 //! with `i² = j² = k² = ijk = −1`, `ij = k`, `ji = −k`.
 
 use crate::error::{check_finite, Error};
-use crate::real::{vec3, Real};
+use crate::real::{ldexp, scaled_to_unit_exponent, vec3, Real};
 use core::fmt;
 use core::ops::{Add, AddAssign, Div, Mul, MulAssign, Neg, Sub, SubAssign};
 
@@ -158,7 +158,9 @@ impl<T: Real> Quaternion<T> {
         }
     }
 
-    /// `q / ‖q‖`.
+    /// `q / ‖q‖`, for any finite non-zero `q`: when `‖q‖` overflows (`[1e308; 4]`) or is so
+    /// small that the quotient would lose digits (`[5e-324; 4]`), `q` is first scaled by an
+    /// exact power of two, so both give `[0.5; 4]`.
     ///
     /// # Errors
     /// [`Error::NonFinite`] if a component is NaN or infinite, [`Error::ZeroQuaternion`]
@@ -168,15 +170,24 @@ impl<T: Real> Quaternion<T> {
     /// use quatkit::Quaternion;
     /// let u = Quaternion::new(0.0, 3.0, 0.0, 4.0).normalize().unwrap();
     /// assert_eq!(u, Quaternion::new(0.0, 0.6, 0.0, 0.8));
+    /// assert_eq!(Quaternion::new(1e308, 1e308, 1e308, 1e308).normalize().unwrap(), Quaternion::new(0.5, 0.5, 0.5, 0.5));
     /// assert!(Quaternion::<f64>::zero().normalize().is_err());
     /// ```
     pub fn normalize(self) -> Result<Self, Error> {
         check_finite("normalize", &self.to_array())?;
+        self.unit_or_none().ok_or(Error::ZeroQuaternion { what: "normalize" })
+    }
+
+    /// `q/‖q‖` for a finite `q`, overflow- and underflow-safe; `None` for `q = 0`.
+    #[inline]
+    pub(crate) fn unit_or_none(self) -> Option<Self> {
         let n = self.norm();
-        if n == T::zero() {
-            return Err(Error::ZeroQuaternion { what: "normalize" });
+        if n.is_finite() && n >= T::min_positive_value() / T::epsilon() {
+            return Some(self / n);
         }
-        Ok(self / n)
+        let (q, _) = scaled_to_unit_exponent(self.to_array())?;
+        let q = Quaternion::from_array(q);
+        Some(q / q.norm())
     }
 
     /// `q / ‖q‖` with no checks: the fast path for callers who know `q` is finite and
@@ -187,7 +198,10 @@ impl<T: Real> Quaternion<T> {
     }
 
     /// The inverse `q⁻¹ = q* / ‖q‖²`, so that `q q⁻¹ = q⁻¹ q = 1`. Computed as
-    /// `(q*/‖q‖)/‖q‖`, which stays finite for `‖q‖` up to the largest float.
+    /// `(q*/‖q‖)/‖q‖`, and for a `q` whose norm overflows (`[1e308; 4]`) on `q` scaled by an
+    /// exact power of two, so it is right wherever `q⁻¹` is representable; where its true
+    /// value is beyond the largest float (`q = [5e-324, 0, 0, 0]`) the components are
+    /// infinite ([`crate::batch::algebra::inverse`] reports that as [`Error::Overflow`]).
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a NaN or infinite component, [`Error::ZeroQuaternion`] for `q = 0`.
@@ -204,7 +218,14 @@ impl<T: Real> Quaternion<T> {
         if n == T::zero() {
             return Err(Error::ZeroQuaternion { what: "inverse" });
         }
-        Ok(self.conj() / n / n)
+        if n.is_finite() {
+            return Ok(self.conj() / n / n);
+        }
+        // ‖q‖ overflows: q⁻¹ = (q 2^-e)⁻¹ 2^-e
+        let (q, e) = scaled_to_unit_exponent(self.to_array()).ok_or(Error::ZeroQuaternion { what: "inverse" })?;
+        let q = Quaternion::from_array(q);
+        let m = q.norm();
+        Ok(Quaternion::from_array((q.conj() / m / m).to_array().map(|c| ldexp(c, -e))))
     }
 
     /// `q⁻¹` with no checks; the inverse of zero has infinite or NaN components.
@@ -217,32 +238,51 @@ impl<T: Real> Quaternion<T> {
     /// The exponential `exp([s, v]) = e^s [cos‖v‖, sin‖v‖ v/‖v‖]`, with `sin‖v‖/‖v‖`
     /// from [`Real::sinc`] so that tiny and zero vector parts are exact: `exp(2) = e²`.
     ///
+    /// For every finite `q` the result has no NaN. Where `e^s` alone overflows but the
+    /// components do not (`s` up to about `2 ln(max)`), they are computed as
+    /// `(c e^{s/2}) e^{s/2}`; a `‖v‖` beyond the largest float is handled by the
+    /// double-angle formulas. Where a component's true value is beyond the largest float,
+    /// it is `±∞` (a zero coefficient stays 0): [`crate::batch::algebra::exp`] reports that
+    /// as [`Error::Overflow`].
+    ///
     /// ```
     /// use quatkit::Quaternion;
     /// let e2 = Quaternion::from_real(2.0f64).exp();
     /// assert_eq!(e2, Quaternion::from_real(2f64.exp()));
+    /// let big = Quaternion::new(1000.0f64, 0.0, 0.0, 0.0).exp();
+    /// assert_eq!(big, Quaternion::new(f64::INFINITY, 0.0, 0.0, 0.0)); // no NaN in the zeros
     /// ```
     pub fn exp(self) -> Self {
-        let v = self.vector();
-        let a = vec3::norm(v);
-        let ew = self.w.exp();
-        Quaternion::from_parts(ew * a.cos(), vec3::scale(v, ew * a.sinc()))
+        exp_parts(self.w, self.vector(), 0)
     }
 
     /// The principal logarithm `ln q = [ln‖q‖, atan2(‖v‖, s) v/‖v‖]`, the inverse of
-    /// [`exp`](Self::exp) for vector parts of norm below π.
+    /// [`exp`](Self::exp) for vector parts of norm below π. Finite for every finite non-zero
+    /// `q`: where `‖q‖` overflows (`[1.7e308; 4]`: `ln‖q‖ = 710.4`) it is taken on `q` scaled
+    /// by an exact power of two, `ln‖q‖ = ln‖q 2^-e‖ + e ln 2`.
     ///
     /// Real quaternions: `ln(s) = [ln s, 0]` for `s > 0`; for `s < 0` the direction of
-    /// the vector part is undefined and quatkit returns `[ln|s|, (π, 0, 0)]`; `ln 0 = [−∞, 0]`.
+    /// the vector part is undefined and quatkit returns `[ln|s|, (π, 0, 0)]`; `ln 0 = [−∞, 0]`
+    /// ([`crate::batch::algebra::ln`] reports the zero as [`Error::ZeroQuaternion`]).
     ///
     /// ```
     /// use quatkit::Quaternion;
     /// assert_eq!(Quaternion::from_real(2.0f64).ln(), Quaternion::from_real(2f64.ln()));
+    /// let huge = Quaternion::new(1.7e308f64, 1.7e308, 1.7e308, 1.7e308).ln();
+    /// assert!((huge.w - (3.4f64.ln() + 308.0 * 10f64.ln())).abs() < 1e-12);
     /// ```
     pub fn ln(self) -> Self {
+        let n = self.norm();
+        if !n.is_finite() {
+            // ‖q‖ overflows: ln‖q‖ = ln‖q 2^-e‖ + e ln 2, and the angle does not depend on the scale
+            if let Some((q, e)) = scaled_to_unit_exponent(self.to_array()) {
+                let l = Quaternion::from_array(q).ln();
+                return Quaternion::from_parts(l.w + T::from(e).unwrap_or(T::zero()) * T::LN_2(), l.vector());
+            }
+        }
         let v = self.vector();
         let nv = vec3::norm(v);
-        let w = self.norm().ln();
+        let w = n.ln();
         if nv == T::zero() {
             let x = if self.w < T::zero() { T::PI() } else { T::zero() };
             return Quaternion::new(w, x, T::zero(), T::zero());
@@ -251,7 +291,12 @@ impl<T: Real> Quaternion<T> {
     }
 
     /// The real power `q^t = exp(t ln q)` (principal branch, as [`ln`](Self::ln)).
-    /// `0^t` is `0` for `t > 0`, `1` for `t = 0` and `∞` for `t < 0`.
+    /// `0^t` is `0` for `t > 0`, `1` for `t = 0` and `∞` for `t < 0` (which
+    /// [`crate::batch::algebra::powf`] reports as [`Error::ZeroQuaternion`], as the inverse of
+    /// zero). No NaN for finite `q` and `t`: where `t ln q` overflows, the magnitude
+    /// `‖q‖^t` is `0` or `∞` and the angle is reduced by the double-angle formulas; components
+    /// whose true value is beyond the largest float are `±∞` (an [`Error::Overflow`] in the
+    /// batch form).
     ///
     /// ```
     /// use quatkit::Quaternion;
@@ -270,7 +315,26 @@ impl<T: Real> Quaternion<T> {
             };
             return Quaternion::from_real(s);
         }
-        (self.ln() * t).exp()
+        let l = self.ln();
+        let m = l * t;
+        if m.is_finite() || !(l.is_finite() && t.is_finite()) {
+            return m.exp();
+        }
+        // t ln q overflows. The magnitude: e^{t ln‖q‖}, 0 or ∞ if that product overflows.
+        let w = l.w * t;
+        if w == T::neg_infinity() {
+            return Self::zero();
+        }
+        // The angle t·θ: halve t until the vector part is finite, then double the angle back.
+        let mut k = 0u32;
+        let mut th = t;
+        let mut v = vec3::scale(l.vector(), th);
+        while !v.iter().all(|x| x.is_finite()) {
+            th = th * T::lit(0.5);
+            k += 1;
+            v = vec3::scale(l.vector(), th);
+        }
+        exp_parts(w, v, k)
     }
 
     /// The lecture's linear blend `f(q0, q1, h) = q0 (1 − h) + q1 h`, not normalised
@@ -285,6 +349,40 @@ impl<T: Real> Quaternion<T> {
     pub fn euclidean_distance(self, p: Self) -> T {
         (self - p).norm()
     }
+}
+
+/// `exp([w, v·2^k])` with no NaN for finite input (see [`Quaternion::exp`]): the angle
+/// `a = ‖v‖ 2^k` enters through `cos a`, `sin a` (double-angle formulas for `k > 0`, or
+/// when `‖v‖` itself overflows), the magnitude `e^w` as `e^{w/2}·e^{w/2}` when `e^w`
+/// overflows; zero coefficients stay exactly 0.
+fn exp_parts<T: Real>(w: T, v: [T; 3], mut k: u32) -> Quaternion<T> {
+    let ew = w.exp();
+    let mut a = vec3::norm(v);
+    if k == 0 && a.is_finite() && ew.is_finite() {
+        return Quaternion::from_parts(ew * a.cos(), vec3::scale(v, ew * a.sinc()));
+    }
+    // cos a and sin a · v̂, with a = ‖v‖ 2^k
+    let dir = vec3::unit(v).unwrap_or([T::zero(); 3]); // overflow- and underflow-safe
+    if !a.is_finite() {
+        a = vec3::norm(vec3::scale(v, T::lit(0.5)));
+        k += 1;
+    }
+    let (mut s, mut c) = a.sin_cos();
+    for _ in 0..k {
+        (s, c) = (T::lit(2.0) * s * c, (c - s) * (c + s));
+    }
+    let coefficients = [c, dir[0] * s, dir[1] * s, dir[2] * s];
+    let scale = |x: T| -> T {
+        if x == T::zero() {
+            x
+        } else if ew.is_finite() {
+            x * ew
+        } else {
+            let h = (w * T::lit(0.5)).exp();
+            x * h * h
+        }
+    };
+    Quaternion::from_array(coefficients.map(scale))
 }
 
 /// The Hamilton product, the lecture's formula

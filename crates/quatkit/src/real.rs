@@ -5,7 +5,7 @@
 //! overflow- and underflow-safe Euclidean norm, a small-argument-safe `sinc`,
 //! standard-normal sampling, and per-type tolerances.
 
-use core::fmt::{Debug, Display};
+use core::fmt::{Debug, Display, LowerExp};
 use num_traits::{Float, FloatConst};
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -18,7 +18,7 @@ mod private {
 
 /// A floating-point scalar quatkit works in (implemented for `f32` and `f64` only).
 pub trait Real:
-    Float + FloatConst + Debug + Display + Default + Send + Sync + 'static + private::Sealed
+    Float + FloatConst + Debug + Display + LowerExp + Default + Send + Sync + 'static + private::Sealed
 {
     /// Default tolerance on `‖RᵀR − I‖_F` when a matrix is checked for being a rotation
     /// (`1e-6` for `f64`, `1e-4` for `f32`).
@@ -123,6 +123,50 @@ impl Real for f32 {
     }
 }
 
+/// `⌊log₂ |x|⌋` for a finite, non-zero `x` (subnormals included), from its bits.
+#[inline]
+pub(crate) fn exponent<T: Real>(x: T) -> i32 {
+    let (mantissa, e, _) = x.integer_decode();
+    i32::from(e) + (63 - mantissa.leading_zeros() as i32)
+}
+
+/// The exponent ([`exponent`]) of the largest `|x|` of `xs`: `None` when they are all zero or
+/// one is not finite.
+pub(crate) fn max_exponent<T: Real>(xs: &[T]) -> Option<i32> {
+    let mut m = T::zero();
+    for &x in xs {
+        if !x.is_finite() {
+            return None;
+        }
+        m = m.max(x.abs());
+    }
+    (m > T::zero()).then(|| exponent(m))
+}
+
+/// `x · 2^e`, exact unless the result overflows or is subnormal, for any `e` (the power of two
+/// is applied in steps that are each representable, so `e = ±2100` works).
+pub(crate) fn ldexp<T: Real>(mut x: T, mut e: i32) -> T {
+    // half the largest exponent: 2^step and 2^-step are normal numbers
+    let step = exponent(T::max_value()) / 2;
+    let two = T::lit(2.0);
+    while e > step {
+        x = x * two.powi(step);
+        e -= step;
+    }
+    while e < -step {
+        x = x * two.powi(-step);
+        e += step;
+    }
+    x * two.powi(e)
+}
+
+/// `xs` times the exact power of two that brings the largest `|x|` into `[1, 2)`, and the
+/// exponent `e` taken out (`xs = result · 2^e`); `None` when all are zero or one is not finite.
+pub(crate) fn scaled_to_unit_exponent<T: Real, const N: usize>(xs: [T; N]) -> Option<([T; N], i32)> {
+    let e = max_exponent(&xs)?;
+    Some((xs.map(|x| ldexp(x, -e)), e))
+}
+
 /// 3-vector helpers used throughout (plain arrays, as the public API uses `[T; 3]`).
 pub(crate) mod vec3 {
     use super::Real;
@@ -151,6 +195,24 @@ pub(crate) mod vec3 {
     pub fn norm<T: Real>(a: [T; 3]) -> T {
         T::norm_of(&a)
     }
+
+    /// `a/‖a‖` for any finite, non-zero `a`, however large or small (the norm may overflow
+    /// or its quotient lose digits: then `a` is first scaled by an exact power of two);
+    /// `None` for a zero or non-finite `a`.
+    #[inline]
+    pub fn unit<T: Real>(a: [T; 3]) -> Option<[T; 3]> {
+        let n = norm(a);
+        if n.is_finite() && n >= T::min_positive_value() / T::epsilon() {
+            return Some(scale_div(a, n));
+        }
+        let (a, _) = super::scaled_to_unit_exponent(a)?;
+        Some(scale_div(a, norm(a)))
+    }
+
+    #[inline]
+    fn scale_div<T: Real>(a: [T; 3], n: T) -> [T; 3] {
+        [a[0] / n, a[1] / n, a[2] / n]
+    }
 }
 
 #[cfg(test)]
@@ -169,6 +231,34 @@ mod tests {
         assert_eq!(f64::norm_of(&[0.0, -0.0]), 0.0);
         assert_eq!(f32::norm_of(&[3e30, 4e30]), 5e30);
         assert_eq!(f32::norm_of(&[3e-30, 4e-30]), 5e-30);
+    }
+
+    #[test]
+    fn exponents_and_exact_scaling() {
+        assert_eq!(exponent(1.0f64), 0);
+        assert_eq!(exponent(1.5f64), 0);
+        assert_eq!(exponent(0.75f64), -1);
+        assert_eq!(exponent(f64::MAX), 1023);
+        assert_eq!(exponent(5e-324f64), -1074);
+        assert_eq!(exponent(1e-323f64), -1073);
+        assert_eq!(exponent(f32::MAX), 127);
+        assert_eq!(exponent(f32::from_bits(1)), -149);
+        assert_eq!(exponent(-3.0f32), 1);
+        assert_eq!(ldexp(1.0f64, -1074), 5e-324);
+        assert_eq!(ldexp(5e-324f64, 2097), 2f64.powi(1023));
+        assert_eq!(ldexp(2f64.powi(1023), -2097), 5e-324);
+        assert_eq!(ldexp(f32::from_bits(1), 149), 1.0);
+        assert_eq!(max_exponent(&[0.0f64, -3.0, 1.0]), Some(1));
+        assert_eq!(max_exponent(&[0.0f64; 3]), None);
+        assert_eq!(max_exponent(&[1.0, f64::NAN]), None);
+        let (s, e) = scaled_to_unit_exponent([1e308f64; 4]).unwrap();
+        assert_eq!(e, 1023);
+        assert!(s.iter().all(|&x| (1.0..2.0).contains(&x)));
+        for (v, want) in [([1.7e308f64; 3], [1.0 / 3f64.sqrt(); 3]), ([5e-324, 5e-324, 0.0], [0.5f64.sqrt(), 0.5f64.sqrt(), 0.0])] {
+            let u = vec3::unit(v).unwrap();
+            assert!((0..3).all(|i| (u[i] - want[i]).abs() <= f64::EPSILON), "{v:?}: {u:?}");
+        }
+        assert_eq!(vec3::unit([0.0f64; 3]), None);
     }
 
     #[test]

@@ -46,7 +46,10 @@ impl<T: Real> Rotation<T> {
 
     /// The rotation of the unit quaternion `q/‖q‖`. A `q` whose norm is already 1 to within
     /// one ulp is kept bit for bit (dividing it by its rounded norm would only add rounding),
-    /// so unit data round-trips exactly.
+    /// so unit data round-trips exactly. Any finite non-zero `q` works: `[1e308; 4]` (whose
+    /// norm overflows) and `[5e-324; 4]` both give `[0.5; 4]` (scaled by an exact power of two
+    /// first). The result is unit to 2 ulp, `| ‖q‖ − 1 | ≤ 2ε`, as every `Rotation` quatkit
+    /// returns.
     ///
     /// # Errors
     /// [`Error::NonFinite`] or [`Error::ZeroQuaternion`], as [`Quaternion::normalize`].
@@ -55,14 +58,19 @@ impl<T: Real> Rotation<T> {
     /// use quatkit::{Quaternion, Rotation};
     /// let r = Rotation::from_quaternion(Quaternion::new(2.0, 0.0, 0.0, 0.0)).unwrap();
     /// assert_eq!(r, Rotation::identity());
+    /// let huge = Rotation::from_quaternion(Quaternion::new(1e308, 1e308, 1e308, 1e308)).unwrap();
+    /// assert_eq!(huge.to_array(), [0.5; 4]);
     /// ```
     pub fn from_quaternion(q: Quaternion<T>) -> Result<Self, Error> {
         check_finite("rotation from quaternion", &q.to_array())?;
         let n = q.norm();
-        if n == T::zero() {
-            return Err(Error::ZeroQuaternion { what: "rotation from quaternion" });
+        if (n - T::one()).abs() <= T::epsilon() {
+            return Ok(Rotation { q });
         }
-        Ok(Self::from_nearly_unit(q, n))
+        match q.unit_or_none() {
+            Some(u) => Ok(Rotation { q: u }),
+            None => Err(Error::ZeroQuaternion { what: "rotation from quaternion" }),
+        }
     }
 
     /// `q` itself when its norm `n` is 1 to within one ulp, else `q / n`.
@@ -72,6 +80,38 @@ impl<T: Real> Rotation<T> {
             Rotation { q }
         } else {
             Rotation { q: q / n }
+        }
+    }
+
+    /// The rotation of a quaternion that is unit up to the rounding of the formula that made
+    /// it (a product of unit quaternions, a sum of weighted ones, sines and cosines…),
+    /// brought back to unit norm as `Rotation * Rotation` does, but with a fallback for a `q`
+    /// far from unit (the constructors' path; the product's own is branch-free): one step of
+    /// [`renormalize_fast`](Self::renormalize_fast):
+    /// `q (3 − ‖q‖²)/2`, no square root or division, unit to 2 ulp after it. A `q` already
+    /// within that (`|‖q‖² − 1| ≤ 2ε`) is kept bit for bit (the step would only add the
+    /// rounding of four products). Off unit by more than `√ε/8`, the first-order step would not
+    /// be enough: such a `q` (only from a caller's non-unit input) is normalised exactly,
+    /// overflow-safe, first. A zero or non-finite `q` is kept as it is.
+    #[inline]
+    pub(crate) fn from_product(q: Quaternion<T>) -> Self {
+        let n2 = q.dot(q);
+        let off = (n2 - T::one()).abs();
+        if off <= T::epsilon().sqrt() * T::lit(0.125) {
+            // a select, not a branch: × 1 is exact
+            let f = if off <= T::lit(2.0) * T::epsilon() { T::one() } else { (T::lit(3.0) - n2) * T::lit(0.5) };
+            Rotation { q: q * f }
+        } else {
+            Self::from_far_from_unit(q)
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn from_far_from_unit(q: Quaternion<T>) -> Self {
+        match q.is_finite().then(|| q.unit_or_none()).flatten() {
+            Some(u) => Rotation { q: u }.renormalize_fast(),
+            None => Rotation { q },
         }
     }
 
@@ -95,12 +135,32 @@ impl<T: Real> Rotation<T> {
     }
 
     /// Rotates `p` by the two-cross-product form of `q p q*`:
-    /// `t = 2 v × p`, `p' = p + s t + v × t` (15 multiplications).
+    /// `t = 2 v × p`, `p' = p + (s t + v × t)` (18 multiplications, no branch).
     ///
     /// Equal, up to rounding, to [`apply_sandwich`](Self::apply_sandwich),
     /// [`apply_expanded`](Self::apply_expanded) and the matrix of [`Rotation::to_matrix`].
+    ///
+    /// Any finite `p` works, `[1.7e308; 3]` included: the correction `c = s t + v × t` is
+    /// formed from `p/8` (exactly), as `c/2`, and added in two halves, `(p + c/2) + c/2`, where
+    /// `p + c/2 = (p + p')/2` lies between the input and the result: no intermediate
+    /// overflows, and the identity returns `p` bit for bit. Only a component whose true value is
+    /// beyond the largest float is `±∞` (never NaN); [`crate::batch::apply`] reports that as
+    /// [`Error::Overflow`].
     #[inline]
     pub fn apply(self, p: [T; 3]) -> [T; 3] {
+        let v = self.q.vector();
+        let t16 = vec3::cross(v, vec3::scale(p, T::lit(0.125))); // t/16, exactly
+        let w = vec3::add(vec3::scale(t16, self.q.w), vec3::cross(v, t16)); // c/16
+        let half = vec3::scale(w, T::lit(8.0)); // c/2
+        vec3::add(vec3::add(p, half), half)
+    }
+
+    /// `(p + s t) + v × t` with `t = 2 v × p` as it stands, with no protection against
+    /// overflow: for vectors known to be far below the largest float (the Gauss–Newton steps
+    /// of [`Rotation::align_vectors`], on vectors it has scaled), where it keeps the rounding
+    /// those steps were tuned with.
+    #[inline]
+    pub(crate) fn apply_unscaled(self, p: [T; 3]) -> [T; 3] {
         let v = self.q.vector();
         let t = vec3::scale(vec3::cross(v, p), T::lit(2.0));
         vec3::add(vec3::add(p, vec3::scale(t, self.q.w)), vec3::cross(v, t))
@@ -197,18 +257,44 @@ impl<T: Real> Rotation<T> {
 
 /// Composition: `r1 * r0` is the rotation "`r0` first, then `r1`", the Hamilton product
 /// `q1 q0`, so that `R(q1 q0) = R(q1) R(q0)`.
+///
+/// The product is brought back to unit norm by one first-order step, `q (3 − ‖q‖²)/2`
+/// ([`Rotation::renormalize_fast`]: no square root, no division, no branch), so the result
+/// is unit to 2 ulp, `| ‖q‖ − 1 | ≤ 2ε`, however long a chain of compositions: the rounding
+/// of one product is never carried into the next (`a = a * b * a` fifty times would
+/// otherwise double the error each time, to `| ‖q‖ − 1 | = 0.97`). A product already within
+/// `|‖q‖² − 1| ≤ 2ε` is kept bit for bit. The step assumes unit factors, as every `Rotation`
+/// is (to within `√ε`); factors made with [`Rotation::from_quaternion_unchecked`] from a
+/// quaternion far from unit give a product that is not unit either.
+///
+/// ```
+/// use quatkit::Rotation;
+/// let mut a = Rotation::<f64>::from_rotvec([0.3, -1.2, 2.0])?;
+/// let b = Rotation::from_rotvec([1.0, 0.5, -0.7])?;
+/// for _ in 0..51 {
+///     a = a * b * a;
+/// }
+/// assert!(a.norm_error().abs() <= 2.0 * f64::EPSILON);
+/// # Ok::<(), quatkit::Error>(())
+/// ```
 impl<T: Real> Mul for Rotation<T> {
     type Output = Self;
     #[inline]
     fn mul(self, o: Self) -> Self {
-        Rotation { q: self.q * o.q }
+        let q = self.q * o.q;
+        // ‖q‖² as a tree (w² + x²) + (y² + z²): one addition less on the critical path; the
+        // factor is a select, not a branch (× 1 is exact), so loops over products vectorise
+        let n2 = (q.w * q.w + q.x * q.x) + (q.y * q.y + q.z * q.z);
+        let f = if (n2 - T::one()).abs() <= T::lit(2.0) * T::epsilon() { T::one() } else { (T::lit(3.0) - n2) * T::lit(0.5) };
+        Rotation { q: q * f }
     }
 }
 
+/// `r *= o` is `r = r * o` (renormalised as [`Mul`]).
 impl<T: Real> MulAssign for Rotation<T> {
     #[inline]
     fn mul_assign(&mut self, o: Self) {
-        self.q = self.q * o.q;
+        *self = *self * o;
     }
 }
 

@@ -34,9 +34,15 @@
 //!   `c ≈ 1/(θ (2π − θ))` grows without bound as `θ → 2π`, so `J_l⁻¹`, `J_r⁻¹` have
 //!   entries of order `1/(2π − θ)` there (infinite or NaN where `sin(θ/2)` rounds to 0).
 //!   Keep `θ ≤ π` (or at least well below `2π`) when inverting.
+//! * Above `θ = 65536` the matrices are formed from the unit axis `k = φ/θ` (`Φ = θK`), as
+//!   `I + (aθ) K + (bθ²) K²` and `I ∓ ½ Φ + (cθ²) K²`: `θ²` and `θ³` of `θ = 1e200` would
+//!   overflow (and `0 · ∞` make NaN). So every finite `φ` gives finite entries, except an
+//!   inverse's whose true value is beyond the largest float (`sin(θ/2)` within ~1e-300 of
+//!   0): those are `±∞`, never NaN, and the batch forms report them as
+//!   [`crate::Error::Overflow`].
 //!
 //! The functions here are infallible (a NaN or ∞ input gives NaN or ∞ entries); the batch
-//! forms in [`batch`] check their input and report the first bad element.
+//! forms in [`batch`] check their input and output and report the first bad element.
 //!
 //! ```
 //! use quatkit::{so3, Rotation};
@@ -214,11 +220,61 @@ fn jacobian_form<T: Real>(phi: [T; 3], s: T, t: T) -> Matrix3<T> {
     ]
 }
 
+/// Above this angle the Jacobians are formed from the unit axis `k = φ/θ`, `Φ = θ K`, as
+/// `I + (aθ) K + (bθ²) K²` (and `c θ²` for the inverses), whose coefficients neither overflow
+/// nor underflow: `θ²`, `θ³` of a large `θ` (`1e200`) would.
+const LARGE: f64 = 65536.0;
+
+/// Which of the four Jacobians.
+#[derive(Clone, Copy)]
+enum Kind {
+    Left,
+    Right,
+    LeftInv,
+    RightInv,
+}
+
+/// The Jacobian `kind` for `θ > LARGE`, in the unit-axis form, finite for every finite `φ`
+/// (`θ` itself may overflow) except where an inverse's true entries are beyond the largest
+/// float (`sin(θ/2)` within ~1e-300 of 0), which are then `±∞`, never NaN. `None` for a
+/// non-finite `φ`.
+fn large_jacobian<T: Real>(phi: [T; 3], kind: Kind) -> Option<Matrix3<T>> {
+    let k = vec3::unit(phi)?;
+    let half = vec3::norm(vec3::scale(phi, T::lit(0.5))); // θ/2, finite
+    let theta = half * T::lit(2.0); // may be ∞
+    let (sh, ch) = half.sin_cos();
+    let (s, t) = match kind {
+        Kind::Left | Kind::Right => {
+            // aθ = (1 − cos θ)/θ = 2 sin²(θ/2)/θ, bθ² = 1 − sin θ/θ
+            let (a, b) = if theta.is_finite() { (T::lit(2.0) * sh * sh / theta, T::one() - theta.sin() / theta) } else { (T::zero(), T::one()) };
+            (if matches!(kind, Kind::Left) { a } else { -a }, b)
+        }
+        // the skew part is ∓½ Φ itself (finite), cθ² = 1 − (θ/2) cot(θ/2)
+        Kind::LeftInv | Kind::RightInv => (T::zero(), T::one() - half * ch / sh),
+    };
+    let skew = match kind {
+        Kind::Left | Kind::Right => hat(vec3::scale(k, s)),
+        Kind::LeftInv => hat(vec3::scale(phi, T::lit(-0.5))),
+        Kind::RightInv => hat(vec3::scale(phi, T::lit(0.5))),
+    };
+    // t·x with 0 for an exact 0 (t may be ∞ for an inverse)
+    let tx = |x: T| if x == T::zero() { x } else { t * x };
+    let [x, y, z] = k;
+    let one = T::one();
+    let sym = [
+        [one - tx(y * y + z * z), tx(x * y), tx(x * z)],
+        [tx(x * y), one - tx(x * x + z * z), tx(y * z)],
+        [tx(x * z), tx(y * z), one - tx(x * x + y * y)],
+    ];
+    Some(mat_add(sym, skew))
+}
+
 /// The left Jacobian of SO(3), `J_l(φ) = I + (1 − cos θ)/θ² Φ + (θ − sin θ)/θ³ Φ²`
 /// (see the [module docs](self) for sources and accuracy): `Exp(φ + δ) ≈ Exp(J_l δ) Exp(φ)`,
 /// and the world-frame angular velocity of `Exp(φ(t)) q₀` is `J_l(φ) φ̇`.
 ///
-/// Infallible; NaN or ∞ in `φ` gives NaN entries.
+/// Infallible, and finite for every finite `φ` (for `θ > 65536` it is formed from the unit
+/// axis, so `[1e200, 0, 0]` works); NaN or ∞ in `φ` gives NaN entries.
 ///
 /// ```
 /// use quatkit::so3;
@@ -230,13 +286,19 @@ fn jacobian_form<T: Real>(phi: [T; 3], s: T, t: T) -> Matrix3<T> {
 #[inline]
 pub fn left_jacobian<T: Real>(phi: [T; 3]) -> Matrix3<T> {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian(phi, Kind::Left) {
+            return j;
+        }
+    }
     jacobian_form(phi, coeff_a(theta), coeff_b(theta))
 }
 
 /// The right Jacobian of SO(3), `J_r(φ) = J_l(−φ) = J_l(φ)ᵀ
 /// = I − (1 − cos θ)/θ² Φ + (θ − sin θ)/θ³ Φ²`: `Exp(φ + δ) ≈ Exp(φ) Exp(J_r δ)`.
 ///
-/// Infallible; NaN or ∞ in `φ` gives NaN entries.
+/// Infallible, and finite for every finite `φ` (as [`left_jacobian`]); NaN or ∞ in `φ`
+/// gives NaN entries.
 ///
 /// ```
 /// use quatkit::so3;
@@ -246,6 +308,11 @@ pub fn left_jacobian<T: Real>(phi: [T; 3]) -> Matrix3<T> {
 #[inline]
 pub fn right_jacobian<T: Real>(phi: [T; 3]) -> Matrix3<T> {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian(phi, Kind::Right) {
+            return j;
+        }
+    }
     jacobian_form(phi, -coeff_a(theta), coeff_b(theta))
 }
 
@@ -255,7 +322,10 @@ pub fn right_jacobian<T: Real>(phi: [T; 3]) -> Matrix3<T> {
 ///
 /// Finite and accurate for `θ ≤ π` (at `π` the `Φ²` coefficient is `1/π²`); between `π`
 /// and `2π` it grows like `1/(2π − θ)`, and at `θ = 2π`, where `J_l` is singular, entries
-/// are huge, infinite or NaN (see the [module docs](self)).
+/// are huge, infinite or NaN (see the [module docs](self)). For `θ > 65536` it is formed
+/// from the unit axis, `I − ½ Φ + (cθ²) K²`, finite for every finite `φ` (`[1e200, 0, 0]`)
+/// except where `sin(θ/2)` is so near 0 that an entry's true value is beyond the largest
+/// float (`±∞` then, never NaN; the [`batch`] form reports [`crate::Error::Overflow`]).
 ///
 /// ```
 /// use quatkit::so3;
@@ -267,6 +337,11 @@ pub fn right_jacobian<T: Real>(phi: [T; 3]) -> Matrix3<T> {
 #[inline]
 pub fn left_jacobian_inv<T: Real>(phi: [T; 3]) -> Matrix3<T> {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian(phi, Kind::LeftInv) {
+            return j;
+        }
+    }
     jacobian_form(phi, T::lit(-0.5), coeff_c(theta))
 }
 
@@ -283,6 +358,11 @@ pub fn left_jacobian_inv<T: Real>(phi: [T; 3]) -> Matrix3<T> {
 #[inline]
 pub fn right_jacobian_inv<T: Real>(phi: [T; 3]) -> Matrix3<T> {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian(phi, Kind::RightInv) {
+            return j;
+        }
+    }
     jacobian_form(phi, T::lit(0.5), coeff_c(theta))
 }
 
@@ -309,6 +389,11 @@ pub fn right_jacobian_inv<T: Real>(phi: [T; 3]) -> Matrix3<T> {
 /// ```
 pub fn left_jacobian_derivative<T: Real>(phi: [T; 3], phi_dot: [T; 3]) -> Matrix3<T> {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian_derivative(phi, phi_dot) {
+            return j;
+        }
+    }
     let (a, b) = (coeff_a(theta), coeff_b(theta));
     let (da, db) = coeff_derivatives(theta);
     let d = vec3::dot(phi, phi_dot);
@@ -325,6 +410,30 @@ pub fn left_jacobian_derivative<T: Real>(phi: [T; 3], phi_dot: [T; 3]) -> Matrix
     out
 }
 
+/// [`left_jacobian_derivative`] for `θ > LARGE`, with `Φ = θ K`:
+/// `(k·φ̇)(θa' K + θ²b' K²) + a φ̇^ + bθ (φ̇^K + Kφ̇^)`, whose coefficients
+/// `θa' = sin θ/θ − 2a`, `θ²b' = (1 − cos θ)/θ − 3bθ`, `bθ = 1/θ − sin θ/θ²` are all small
+/// (0 when `θ` itself overflows). `None` for a non-finite `φ`.
+fn large_jacobian_derivative<T: Real>(phi: [T; 3], phi_dot: [T; 3]) -> Option<Matrix3<T>> {
+    let k = vec3::unit(phi)?;
+    let theta = vec3::norm(vec3::scale(phi, T::lit(0.5))) * T::lit(2.0);
+    let (a, da, db, bt) = if theta.is_finite() {
+        let (sh, st) = ((theta * T::lit(0.5)).sin(), theta.sin());
+        let one_minus_cos = T::lit(2.0) * sh * sh;
+        let a = one_minus_cos / theta / theta;
+        let bt = (T::one() - st / theta) / theta;
+        (a, st / theta - a - a, one_minus_cos / theta - T::lit(3.0) * bt, bt)
+    } else {
+        (T::zero(), T::zero(), T::zero(), T::zero())
+    };
+    let d = vec3::dot(k, phi_dot);
+    let big = hat(k);
+    let small = hat(phi_dot);
+    let big2 = mat_mul(big, big);
+    let anti = mat_add(mat_mul(small, big), mat_mul(big, small));
+    Some(core::array::from_fn(|i| core::array::from_fn(|j| d * (da * big[i][j] + db * big2[i][j]) + a * small[i][j] + bt * anti[i][j])))
+}
+
 // ---------------------------------------------------------------------------------------
 // Vector forms used by the trajectory module (no matrix is built).
 
@@ -332,6 +441,11 @@ pub fn left_jacobian_derivative<T: Real>(phi: [T; 3], phi_dot: [T; 3]) -> Matrix
 #[inline]
 pub(crate) fn left_jacobian_times<T: Real>(phi: [T; 3], v: [T; 3]) -> [T; 3] {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian(phi, Kind::Left) {
+            return mat_vec(j, v);
+        }
+    }
     let pv = vec3::cross(phi, v);
     let ppv = vec3::cross(phi, pv);
     let (a, b) = (coeff_a(theta), coeff_b(theta));
@@ -342,6 +456,11 @@ pub(crate) fn left_jacobian_times<T: Real>(phi: [T; 3], v: [T; 3]) -> [T; 3] {
 #[inline]
 pub(crate) fn right_jacobian_inv_times<T: Real>(phi: [T; 3], v: [T; 3]) -> [T; 3] {
     let theta = vec3::norm(phi);
+    if theta > T::lit(LARGE) {
+        if let Some(j) = large_jacobian(phi, Kind::RightInv) {
+            return mat_vec(j, v);
+        }
+    }
     let pv = vec3::cross(phi, v);
     let ppv = vec3::cross(phi, pv);
     let c = coeff_c(theta);
@@ -463,11 +582,22 @@ pub mod batch {
     use crate::batch::Output;
     use crate::error::{check_finite, Error};
 
+    /// `Ok(j)` when every entry is finite, else [`Error::Overflow`] naming `φ`.
+    fn finite<T: Real>(what: &'static str, phi: [T; 3], j: Matrix3<T>) -> Result<Matrix3<T>, Error> {
+        if j.iter().flatten().all(|x| x.is_finite()) {
+            Ok(j)
+        } else {
+            Err(Error::Overflow { what, value: format!("φ = {}", crate::error::nums(&phi)) })
+        }
+    }
+
     /// `out[i] = J_l(phi[i])` ([`super::left_jacobian`]).
     ///
     /// # Errors
-    /// [`Error::AtIndex`] around [`Error::NonFinite`] for the first non-finite vector;
-    /// [`Error::LengthMismatch`] if `phi` has neither length 1 nor `out.len()`.
+    /// [`Error::AtIndex`] around [`Error::NonFinite`] for the first non-finite vector, or
+    /// [`Error::Overflow`] for one whose Jacobian has an entry beyond the largest float (the
+    /// inverses near `θ = 2πk`); [`Error::LengthMismatch`] if `phi` has neither length 1 nor
+    /// `out.len()`.
     ///
     /// ```
     /// let mut out = [[[0.0f32; 3]; 3]; 1];
@@ -478,7 +608,7 @@ pub mod batch {
     pub fn left_jacobian<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("left_jacobian", &p)?;
-            Ok(super::left_jacobian(p))
+            finite("left_jacobian", p, super::left_jacobian(p))
         })
     }
 
@@ -495,7 +625,7 @@ pub mod batch {
     pub fn right_jacobian<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("right_jacobian", &p)?;
-            Ok(super::right_jacobian(p))
+            finite("right_jacobian", p, super::right_jacobian(p))
         })
     }
 
@@ -513,7 +643,7 @@ pub mod batch {
     pub fn left_jacobian_inv<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("left_jacobian_inv", &p)?;
-            Ok(super::left_jacobian_inv(p))
+            finite("left_jacobian_inv", p, super::left_jacobian_inv(p))
         })
     }
 
@@ -530,7 +660,7 @@ pub mod batch {
     pub fn right_jacobian_inv<T: Real>(phi: &[[T; 3]], out: impl Output<Matrix3<T>>) -> Result<(), Error> {
         try_map1(("rotation vectors", phi), out, |p| {
             check_finite("right_jacobian_inv", &p)?;
-            Ok(super::right_jacobian_inv(p))
+            finite("right_jacobian_inv", p, super::right_jacobian_inv(p))
         })
     }
 }
@@ -631,6 +761,34 @@ mod tests {
                     assert!((jac[i][j] - (fp[i] - fm[i]) / (2.0 * h)).abs() < 1e-9, "{phi:?} {i} {j}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn unit_axis_forms_match_the_ordinary_ones() {
+        // at θ = 1e5 both forms are valid: they agree to rounding (relative to the entries)
+        for phi in [[6e4f64, 0.0, -8e4], [1e5, 2e4, 3e3], [0.0, 0.0, 70000.0]] {
+            let theta = vec3::norm(phi);
+            let pairs = [
+                (large_jacobian(phi, Kind::Left).unwrap(), jacobian_form(phi, coeff_a(theta), coeff_b(theta))),
+                (large_jacobian(phi, Kind::Right).unwrap(), jacobian_form(phi, -coeff_a(theta), coeff_b(theta))),
+                (large_jacobian(phi, Kind::LeftInv).unwrap(), jacobian_form(phi, -0.5, coeff_c(theta))),
+                (large_jacobian(phi, Kind::RightInv).unwrap(), jacobian_form(phi, 0.5, coeff_c(theta))),
+            ];
+            for (a, b) in pairs {
+                let size = b.iter().flatten().fold(1.0f64, |m, x| m.max(x.abs()));
+                assert!(close(a, b, 64.0 * f64::EPSILON * size), "{phi:?}: {a:?} vs {b:?}");
+            }
+            let v = [0.3, -1.0, 0.5];
+            let a = large_jacobian_derivative(phi, v).unwrap();
+            let (ca, cb) = (coeff_a(theta), coeff_b(theta));
+            let (da, db) = coeff_derivatives(theta);
+            let d = vec3::dot(phi, v);
+            let (big, small) = (hat(phi), hat(v));
+            let big2 = mat_mul(big, big);
+            let anti = mat_add(mat_mul(small, big), mat_mul(big, small));
+            let b: Matrix3<f64> = core::array::from_fn(|i| core::array::from_fn(|j| d * (da * big[i][j] + db * big2[i][j]) + ca * small[i][j] + cb * anti[i][j]));
+            assert!(close(a, b, 1e-12), "{phi:?}: {a:?} vs {b:?}");
         }
     }
 

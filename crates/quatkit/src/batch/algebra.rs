@@ -17,11 +17,12 @@
 //! assert_eq!(out, [[0.0, 0.0, 0.0, 1.0], [-1.0, 0.0, 0.0, 0.0]]); // ij = k, ii = -1
 //! ```
 
-use super::kernel::{map1, map2, try_map1, try_map2, try_map3};
+use super::checked::{map1_finite, map2_finite, AllFinite};
+use super::kernel::{map1, try_map1, try_map2, try_map3};
 use super::output::Output;
-use crate::error::Error;
+use crate::error::{nums, Error, Num};
 use crate::quaternion::Quaternion;
-use crate::real::Real;
+use crate::real::{ldexp, max_exponent, Real};
 use crate::Rotation;
 
 #[inline]
@@ -29,37 +30,71 @@ fn q<T: Real>(a: [T; 4]) -> Quaternion<T> {
     Quaternion::from_array(a)
 }
 
+/// [`Error::Overflow`] of `what` for the inputs named and printed.
+fn overflow<T: Real>(what: &'static str, inputs: &[(&str, &[T])]) -> Error {
+    let parts: Vec<String> = inputs
+        .iter()
+        .map(|(name, x)| if x.len() == 1 { format!("{name} = {}", Num(x[0])) } else { format!("{name} = {}", nums(x)) })
+        .collect();
+    Error::Overflow { what, value: parts.join(", ") }
+}
+
+/// `Ok(r)`, unless `r` has a non-finite component although every input is finite:
+/// [`Error::Overflow`] naming the inputs (a true result beyond the largest float is an error,
+/// never a silent `inf` or NaN). Non-finite inputs pass through as IEEE arithmetic has them.
+#[inline]
+fn no_overflow<T: Real, R: AllFinite>(what: &'static str, r: R, inputs: &[(&str, &[T])]) -> Result<R, Error> {
+    if r.all_finite() || !inputs.iter().all(|(_, x)| x.iter().all(|c| c.is_finite())) {
+        return Ok(r);
+    }
+    Err(overflow(what, inputs))
+}
+
 /// `out[i] = a[i] + b[i]`, componentwise: `[s + s', v + v']`.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::Overflow`] for the first finite pair whose sum is beyond
+/// the largest float; [`Error::LengthMismatch`].
 pub fn add<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("b", b), out, |a, b| (q(a) + q(b)).to_array())
+    map2_finite(("a", a), ("b", b), out, |a, b| (q(a) + q(b)).to_array(), |a, b| overflow("add", &[("a", &a), ("b", &b)]))
 }
 
 /// `out[i] = a[i] − b[i]`, componentwise.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`add`].
 pub fn sub<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("b", b), out, |a, b| (q(a) - q(b)).to_array())
+    map2_finite(("a", a), ("b", b), out, |a, b| (q(a) - q(b)).to_array(), |a, b| overflow("sub", &[("a", &a), ("b", &b)]))
 }
 
-/// `out[i] = a[i] b[i]`, the Hamilton product `[s s' − v·v', v × v' + s v' + s' v]`.
+/// `out[i] = a[i] b[i]`, the Hamilton product `[s s' − v·v', v × v' + s v' + s' v]` (not
+/// renormalised: for the composition of rotations, see [`crate::batch::compose`]).
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::Overflow`] for the first finite pair whose product is
+/// beyond the largest float; [`Error::LengthMismatch`].
 pub fn mul<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("b", b), out, |a, b| (q(a) * q(b)).to_array())
+    map2_finite(("a", a), ("b", b), out, |a, b| (q(a) * q(b)).to_array(), |a, b| overflow("mul", &[("a", &a), ("b", &b)]))
 }
 
 /// `out[i] = a[i] b[i]⁻¹`, right division, with `b⁻¹ = b*/‖b‖²` ([`Quaternion::inverse`]).
 ///
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] for the first zero divisor (or
-/// [`Error::NonFinite`] for a non-finite one); [`Error::LengthMismatch`].
+/// [`Error::NonFinite`] for a non-finite one, or [`Error::Overflow`] for a quotient beyond
+/// the largest float); [`Error::LengthMismatch`].
 pub fn div<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    try_map2(("a", a), ("b", b), out, |a, b| Ok((q(a) * divisor(q(b))?).to_array()))
+    try_map2(("a", a), ("b", b), out, |a, b| {
+        let inv = divisor(q(b))?;
+        if inv.is_finite() {
+            no_overflow("division", (q(a) * inv).to_array(), &[("a", &a), ("b", &b)])
+        } else {
+            // 1/b overflows although a/b may not: a/b = (a 2^-e)/(b 2^-e)
+            let e = max_exponent(&b).unwrap_or(0);
+            let (sa, sb) = (q(a).to_array().map(|c| ldexp(c, -e)), q(b).to_array().map(|c| ldexp(c, -e)));
+            no_overflow("division", (q(sa) * divisor(q(sb))?).to_array(), &[("a", &a), ("b", &b)])
+        }
+    })
 }
 
 fn divisor<T: Real>(b: Quaternion<T>) -> Result<Quaternion<T>, Error> {
@@ -72,49 +107,50 @@ fn divisor<T: Real>(b: Quaternion<T>) -> Result<Quaternion<T>, Error> {
 /// `out[i] = a[i] + s[i]`: a real number added to the scalar part, `[s' + s, v']`.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`add`].
 pub fn add_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("s", s), out, |a, s| [a[0] + s, a[1], a[2], a[3]])
+    map2_finite(("a", a), ("s", s), out, |a, s| [a[0] + s, a[1], a[2], a[3]], |a, s| overflow("add", &[("a", &a), ("s", &[s])]))
 }
 
 /// `out[i] = a[i] − s[i]`: `[s' − s, v']`.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`add`].
 pub fn sub_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("s", s), out, |a, s| [a[0] - s, a[1], a[2], a[3]])
+    map2_finite(("a", a), ("s", s), out, |a, s| [a[0] - s, a[1], a[2], a[3]], |a, s| overflow("sub", &[("a", &a), ("s", &[s])]))
 }
 
 /// `out[i] = s[i] − a[i]`: `[s − s', −v']`.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`add`].
 pub fn real_sub<T: Real>(s: &[T], a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("s", s), ("a", a), out, |s, a| [s - a[0], -a[1], -a[2], -a[3]])
+    map2_finite(("s", s), ("a", a), out, |s, a| [s - a[0], -a[1], -a[2], -a[3]], |s, a| overflow("sub", &[("s", &[s]), ("a", &a)]))
 }
 
 /// `out[i] = a[i] s[i]`: every component scaled by the real `s` (exactly one rounding each).
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`mul`].
 pub fn scale<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("s", s), out, |a, s| (q(a) * s).to_array())
+    map2_finite(("a", a), ("s", s), out, |a, s| (q(a) * s).to_array(), |a, s| overflow("mul", &[("a", &a), ("s", &[s])]))
 }
 
 /// `out[i] = a[i] / s[i]` for a real `s`: every component divided (one rounding each).
 ///
 /// # Errors
-/// [`Error::AtIndex`] around [`Error::InvalidArgument`] where `s[i] = 0`, or
-/// [`Error::NonFinite`] where `s[i]` is NaN or infinite; [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::InvalidArgument`] where `s[i] = 0`,
+/// [`Error::NonFinite`] where `s[i]` is NaN or infinite, or [`Error::Overflow`] where the
+/// quotient is beyond the largest float; [`Error::LengthMismatch`].
 pub fn div_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map2(("a", a), ("s", s), out, |a, s| {
         if !s.is_finite() {
-            return Err(Error::NonFinite { what: "division", value: format!("{s:?}") });
+            return Err(Error::NonFinite { what: "division", value: format!("{}", Num(s)) });
         }
         if s == T::zero() {
             return Err(Error::InvalidArgument { what: "division", message: "division by zero".into() });
         }
-        Ok((q(a) / s).to_array())
+        no_overflow("division", (q(a) / s).to_array(), &[("a", &a), ("s", &[s])])
     })
 }
 
@@ -122,9 +158,10 @@ pub fn div_real<T: Real>(a: &[[T; 4]], s: &[T], out: impl Output<[T; 4]>) -> Res
 /// division agree).
 ///
 /// # Errors
-/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] where `a[i] = 0`; [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] where `a[i] = 0`, or
+/// [`Error::Overflow`] where the quotient is beyond the largest float; [`Error::LengthMismatch`].
 pub fn real_div<T: Real>(s: &[T], a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    try_map2(("s", s), ("a", a), out, |s, a| Ok((divisor(q(a))? * s).to_array()))
+    try_map2(("s", s), ("a", a), out, |s, a| no_overflow("division", (divisor(q(a))? * s).to_array(), &[("s", &[s]), ("a", &a)]))
 }
 
 /// `out[i] = −a[i]`.
@@ -146,59 +183,75 @@ pub fn conj<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error
 /// `out[i] = ‖a[i]‖ = sqrt(s² + x² + y² + z²)`, overflow- and underflow-safe ([`Quaternion::norm`]).
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::Overflow`] where the norm itself is beyond the largest
+/// float (`[1.7e308; 4]`); [`Error::LengthMismatch`].
 pub fn norm<T: Real>(a: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
-    map1(("a", a), out, |a| q(a).norm())
+    map1_finite(("a", a), out, |a| q(a).norm(), |a| overflow("norm", &[("a", &a)]))
 }
 
 /// `out[i] = a[i]·b[i] = s s' + v·v'`, the Euclidean inner product of the components.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`mul`].
 pub fn dot<T: Real>(a: &[[T; 4]], b: &[[T; 4]], out: impl Output<T>) -> Result<(), Error> {
-    map2(("a", a), ("b", b), out, |a, b| q(a).dot(q(b)))
+    map2_finite(("a", a), ("b", b), out, |a, b| q(a).dot(q(b)), |a, b| overflow("dot", &[("a", &a), ("b", &b)]))
 }
 
 /// `out[i] = a[i]⁻¹ = a*/‖a‖²` ([`Quaternion::inverse`]).
 ///
 /// # Errors
-/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] / [`Error::NonFinite`];
+/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] / [`Error::NonFinite`], or
+/// [`Error::Overflow`] where the inverse is beyond the largest float (`[5e-324, 0, 0, 0]`);
 /// [`Error::LengthMismatch`].
 pub fn inverse<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    try_map1(("a", a), out, |a| Ok(q(a).inverse()?.to_array()))
+    try_map1(("a", a), out, |a| no_overflow("inverse", q(a).inverse()?.to_array(), &[("a", &a)]))
 }
 
 /// `out[i] = exp(a[i]) = e^s [cos‖v‖, sinc‖v‖ v]` ([`Quaternion::exp`]).
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::Overflow`] for the first finite `a[i]` whose exponential
+/// is beyond the largest float (`exp([1.7e308; 4])`, `exp(710)`); [`Error::LengthMismatch`].
 pub fn exp<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map1(("a", a), out, |a| q(a).exp().to_array())
+    try_map1(("a", a), out, |a| no_overflow("exp", q(a).exp().to_array(), &[("a", &a)]))
 }
 
-/// `out[i] = ln a[i] = [ln‖a‖, atan2(‖v‖, s) v/‖v‖]`, the principal logarithm ([`Quaternion::ln`];
-/// `ln 0 = [−∞, 0]`).
+/// `out[i] = ln a[i] = [ln‖a‖, atan2(‖v‖, s) v/‖v‖]`, the principal logarithm ([`Quaternion::ln`]);
+/// finite for every finite non-zero `a[i]`, `[1.7e308; 4]` included (`ln‖a‖ = 710.4`).
 ///
 /// # Errors
+/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] for the first zero `a[i]` (`ln 0 = −∞`);
 /// [`Error::LengthMismatch`].
 pub fn ln<T: Real>(a: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map1(("a", a), out, |a| q(a).ln().to_array())
+    try_map1(("a", a), out, |a| {
+        if q(a) == Quaternion::zero() {
+            return Err(Error::ZeroQuaternion { what: "ln (the logarithm of 0 is -inf)" });
+        }
+        Ok(q(a).ln().to_array())
+    })
 }
 
 /// `out[i] = a[i]^t[i] = exp(t ln a)`, the real power ([`Quaternion::powf`]).
 ///
 /// # Errors
+/// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] where `a[i] = 0` and `t[i] < 0` (as the
+/// inverse of zero), or [`Error::Overflow`] where the power is beyond the largest float;
 /// [`Error::LengthMismatch`].
 pub fn powf<T: Real>(a: &[[T; 4]], t: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("a", a), ("t", t), out, |a, t| q(a).powf(t).to_array())
+    try_map2(("a", a), ("t", t), out, |a, t| {
+        if q(a) == Quaternion::zero() && t < T::zero() {
+            return Err(Error::ZeroQuaternion { what: "powf (zero to a negative power)" });
+        }
+        no_overflow("powf", q(a).powf(t).to_array(), &[("a", &a), ("t", &[t])])
+    })
 }
 
 /// `out[i] = Lerp(q0[i], q1[i], h[i]) = f/‖f‖` with `f = q0 (1 − h) + q1 h`, the lecture's Lerp
-/// of unit quaternions taken literally (no shortest-path flip, [`Rotation::lerp`]).
+/// of unit quaternions taken literally (no shortest-path flip, [`Rotation::lerp`]); unit to 2 ulp.
 ///
 /// # Errors
 /// [`Error::AtIndex`] around [`Error::ZeroQuaternion`] for the first element where `f = 0`
-/// (`q1 = −q0` at `h = 1/2`); [`Error::LengthMismatch`].
+/// (`q1 = −q0` at `h = 1/2`), or [`Error::NonFinite`] for a non-finite `h`; [`Error::LengthMismatch`].
 pub fn lerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: impl Output<[T; 4]>) -> Result<(), Error> {
     try_map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| {
         let (a, b) = (Rotation::from_quaternion_unchecked(q(a)), Rotation::from_quaternion_unchecked(q(b)));

@@ -25,7 +25,8 @@
 //! ```
 
 pub mod algebra;
-pub(crate) mod kernel;
+mod checked;
+pub mod kernel;
 mod output;
 mod representations;
 pub mod shape;
@@ -46,28 +47,39 @@ fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
     Rotation::from_quaternion_unchecked(Quaternion::from_array(q))
 }
 
-/// `out[i] = q1[i] q0[i]`, the Hamilton product (for rotations: `q0` first, then `q1`).
+/// `out[i] = q1[i] q0[i]`, the composition of rotations (`q0` first, then `q1`): the
+/// Hamilton product renormalised as `Rotation * Rotation` ([`Rotation`]'s `Mul`), so every
+/// result is unit to 2 ulp, `| ‖q‖ − 1 | ≤ 2ε`, for unit inputs (as a `Rotation` stores
+/// them; use [`normalize`] first for raw data). For the plain product of quaternions, use
+/// [`algebra::mul`].
 ///
 /// # Errors
 /// [`Error::LengthMismatch`].
 pub fn compose<T: Real>(q1: &[[T; 4]], q0: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    map2(("q1", q1), ("q0", q0), out, |a, b| (Quaternion::from_array(a) * Quaternion::from_array(b)).to_array())
+    map2(("q1", q1), ("q0", q0), out, |a, b| (rot(a) * rot(b)).to_array())
 }
 
-/// `out[i] = q[i] p[i] q[i]*`, vectors rotated by unit quaternions ([`Rotation::apply`]).
+/// `out[i] = q[i] p[i] q[i]*`, vectors rotated by unit quaternions ([`Rotation::apply`]);
+/// any finite vector, `[1.7e308; 3]` included.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// [`Error::AtIndex`] around [`Error::Overflow`] for the first finite input whose rotated
+/// vector has a component beyond the largest float; [`Error::LengthMismatch`].
 pub fn apply<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> Result<(), Error> {
-    map2(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply(p))
+    checked::map2_finite(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply(p), |_, p| overflow_of("apply", p))
 }
 
 /// `out[i] = q[i]* p[i] q[i]`, vectors rotated by the inverse rotations.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`].
+/// As [`apply`].
 pub fn apply_inverse<T: Real>(q: &[[T; 4]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> Result<(), Error> {
-    map2(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply_inverse(p))
+    checked::map2_finite(("rotations", q), ("vectors", p), out, |q, p| rot(q).apply_inverse(p), |_, p| overflow_of("apply_inverse", p))
+}
+
+/// [`Error::Overflow`] for rotating the vector `p`.
+fn overflow_of<T: Real>(what: &'static str, p: [T; 3]) -> Error {
+    Error::Overflow { what, value: format!("the vector {} (a rotated component is beyond the largest float)", crate::error::nums(&p)) }
 }
 
 /// `out[i] = q[i]*`, the inverse of unit quaternions.

@@ -7,7 +7,9 @@ use crate::Rotation;
 
 impl<T: Real> Rotation<T> {
     /// The rotation by `angle` radians about `axis` (right-hand rule), the lecture's
-    /// `q = [cos(θ/2), sin(θ/2) k̂]` with `k̂ = axis/‖axis‖`. Any angle is accepted.
+    /// `q = [cos(θ/2), sin(θ/2) k̂]` with `k̂ = axis/‖axis‖`. Any finite angle and any finite
+    /// non-zero axis are accepted (`[1.7e308; 3]`, whose norm overflows, or subnormal ones
+    /// too); the result is unit to 2 ulp.
     ///
     /// # Errors
     /// [`Error::ZeroAxis`] for a zero axis, [`Error::NonFinite`] for NaN/∞ in `axis` or `angle`.
@@ -20,13 +22,11 @@ impl<T: Real> Rotation<T> {
     /// ```
     pub fn from_axis_angle(axis: [T; 3], angle: T) -> Result<Self, Error> {
         check_finite("from_axis_angle", &[axis[0], axis[1], axis[2], angle])?;
-        let n = vec3::norm(axis);
-        if n == T::zero() {
+        let Some(k) = vec3::unit(axis) else {
             return Err(Error::ZeroAxis { what: "from_axis_angle" });
-        }
+        };
         let half = angle * T::lit(0.5);
         let (s, c) = half.sin_cos();
-        let k = [axis[0] / n, axis[1] / n, axis[2] / n];
         // k̂ carries up to ~1.5 ulp of norm error; bring q back to within an ulp of unit.
         let q = Quaternion::from_parts(c, vec3::scale(k, s));
         Ok(Rotation::from_nearly_unit(q, q.norm()))

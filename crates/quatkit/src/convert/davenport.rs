@@ -55,11 +55,8 @@ impl<T: Real> DavenportAxes<T> {
         let mut n = [[T::zero(); 3]; 3];
         for (i, a) in axes.iter().enumerate() {
             check_finite(WHAT, a)?;
-            let len = vec3::norm(*a);
-            if len == T::zero() {
-                return Err(Error::ZeroVector { what: WHAT });
-            }
-            n[i] = vec3::scale(*a, T::one() / len);
+            // any finite length, huge or subnormal
+            n[i] = vec3::unit(*a).ok_or(Error::ZeroVector { what: WHAT })?;
         }
         let tol = T::lit(1e-7).max(T::lit(64.0) * T::epsilon());
         for i in 1..axes.len() {
@@ -116,7 +113,8 @@ impl<T: Real> DavenportAxes<T> {
 }
 
 impl<T: Real> Rotation<T> {
-    /// The rotation of Davenport angles `angles` (radians) about `axes`, one angle per axis.
+    /// The rotation of Davenport angles `angles` (radians) about `axes`, one angle per axis
+    /// (unit to 2 ulp: the product of the axis rotations is renormalised).
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] if the number of angles is not the number of axes;
@@ -134,7 +132,7 @@ impl<T: Real> Rotation<T> {
             let step = axis_rotation(*n, a);
             q = if axes.intrinsic { q * step } else { step * q };
         }
-        Ok(Rotation::from_quaternion_unchecked(q))
+        Ok(Rotation::from_product(q))
     }
 
     /// The Davenport angles of the rotation about three `axes` (see the [module docs](self)
@@ -277,7 +275,10 @@ mod tests {
                         let r = Rotation::from_davenport(&axes, &[0.9, mid, -2.0]).unwrap();
                         let e = r.to_davenport(&axes).unwrap();
                         let back = Rotation::from_davenport(&axes, &e.angles).unwrap();
-                        assert!(back.angle_to(r) < 1e-15, "{n3:?} {intrinsic} {mid}: {}", back.angle_to(r));
+                        // at the lock itself (k ≥ 15) the split of the outer angles follows the
+                        // rounding of r, and the round trip is good to ~1e-15 (1.05e-15 seen)
+                        let bound = if k < 15 { 1e-15 } else { 1.5e-15 };
+                        assert!(back.angle_to(r) < bound, "{n3:?} {intrinsic} {mid}: {}", back.angle_to(r));
                         assert!(e.angles[1] >= lo - 1e-15 && e.angles[1] <= lo + PI + 1e-15, "{n3:?} {intrinsic}: {:?}", e.angles);
                         assert!(e.angles[0].abs() <= PI && e.angles[2].abs() <= PI);
                         if k < 15 {
@@ -290,7 +291,8 @@ mod tests {
                     let r = Rotation::from_davenport(&axes, &[0.9, mid, 0.5]).unwrap();
                     let e = r.to_davenport(&axes).unwrap();
                     let back = Rotation::from_davenport(&axes, &e.angles).unwrap();
-                    assert!(back.angle_to(r) < 1e-15, "{n3:?} {intrinsic} lock {mid}: {:?}", e.angles);
+                    // (the lock convention moves angle between the outer two: ~1e-15)
+                    assert!(back.angle_to(r) < 1.5e-15, "{n3:?} {intrinsic} lock {mid}: {:?}: {}", e.angles, back.angle_to(r));
                 }
             }
         }

@@ -155,7 +155,8 @@ fn wrap<T: Real>(x: T) -> T {
 
 impl<T: Real> Rotation<T> {
     /// The rotation of Euler angles `angles` (radians) about the axes of `seq`, 1 to 3 of them
-    /// (see the [module docs](self) for the meaning of intrinsic and extrinsic).
+    /// (see the [module docs](self) for the meaning of intrinsic and extrinsic); unit to
+    /// 2 ulp (the product of the axis rotations is renormalised).
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] for a bad sequence or a number of angles that does not match
@@ -191,7 +192,7 @@ impl<T: Real> Rotation<T> {
             // intrinsic: each new rotation about a moved axis multiplies on the right
             q = if seq.intrinsic { q * step } else { step * q };
         }
-        Ok(Rotation::from_quaternion_unchecked(q))
+        Ok(Rotation::from_product(q))
     }
 
     /// The Euler angles of the rotation for a 3-axis sequence, by the direct method of

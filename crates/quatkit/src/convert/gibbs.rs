@@ -35,13 +35,15 @@ impl<T: Real> Rotation<T> {
         Ok(vec3::scale(q.vector(), T::one() / q.w))
     }
 
-    /// The rotation of the Gibbs vector `g`: `q = [1, g]/√(1 + |g|²)`.
+    /// The rotation of the Gibbs vector `g`: `q = [1, g]/√(1 + |g|²)`, unit to 2 ulp, for any
+    /// finite `g` (`|g|` beyond the largest float too: a rotation by nearly π).
     ///
     /// # Errors
     /// [`Error::NonFinite`] for NaN/∞ components.
     pub fn from_gibbs(g: [T; 3]) -> Result<Self, Error> {
         check_finite("from_gibbs", &g)?;
-        let n = T::norm_of(&[T::one(), g[0], g[1], g[2]]);
-        Ok(Rotation::from_quaternion_unchecked(Quaternion::new(T::one() / n, g[0] / n, g[1] / n, g[2] / n)))
+        let q = Quaternion::new(T::one(), g[0], g[1], g[2]);
+        let u = q.unit_or_none().expect("the scalar part is 1");
+        Ok(Rotation::from_quaternion_unchecked(u))
     }
 }

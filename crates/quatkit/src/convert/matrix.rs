@@ -12,7 +12,7 @@
 use crate::error::{check_finite, Error};
 use crate::linalg::{davenport_matrix, top_eigenvector};
 use crate::quaternion::Quaternion;
-use crate::real::Real;
+use crate::real::{ldexp, max_exponent, Real};
 use crate::Rotation;
 
 /// A 3×3 matrix, row-major: `m[row][col]`.
@@ -100,8 +100,7 @@ impl<T: Real> Rotation<T> {
             _ => [m[1][0] - m[0][1], m[0][2] + m[2][0], m[1][2] + m[2][1], sum4(one, -a, -b, c)],
         };
         let q = Quaternion::from_array(v);
-        let n = q.norm();
-        let q = if n > T::zero() && n.is_finite() { q / n } else { Quaternion::identity() };
+        let q = q.is_finite().then(|| q.unit_or_none()).flatten().unwrap_or(Quaternion::identity());
         // Canonical sign: only a half turn (w = 0) needs the full tie-break rule.
         if q.w > T::zero() {
             Rotation::from_quaternion_unchecked(q)
@@ -118,6 +117,14 @@ impl<T: Real> Rotation<T> {
     /// the top eigenvector of `K` (Davenport's q-method; Bar-Itzhack 2000). For a proper
     /// matrix near SO(3) this is the orthogonal factor of its polar decomposition.
     ///
+    /// Any finite matrix is accepted, however large or small its entries: a matrix whose
+    /// largest entry is outside `[2^-500, 2^500]` is first scaled by an exact power of two,
+    /// which does not move its nearest rotation (so `K` cannot overflow). A matrix dominated
+    /// by one entry — `diag(1e308, 1, 1)`, whose `K` has two top eigenvalues `1e308 ± 2`, equal
+    /// in floating point — is solved by deflation instead: the dominant entry fixes where one
+    /// axis goes, and the rest of the matrix the rotation about it (the identity here). The
+    /// result is unit to 2 ulp.
+    ///
     /// # Errors
     /// [`Error::NonFinite`] for NaN/∞ entries; [`Error::NotUnique`] when no
     /// single rotation is nearest (e.g. the zero matrix).
@@ -131,10 +138,76 @@ impl<T: Real> Rotation<T> {
     /// ```
     pub fn from_matrix_orthogonalized(m: Matrix3<T>) -> Result<Self, Error> {
         check_finite("from_matrix_orthogonalized", m.as_flattened())?;
-        let k = davenport_matrix(m.map(|row| row.map(<T as Real>::as_f64)));
-        let (v, _, _) = top_eigenvector(k, "from_matrix_orthogonalized", "the matrix is too far from any rotation")?;
+        let mut m64 = m.map(|row| row.map(<T as Real>::as_f64));
+        if let Some(e) = max_exponent(m64.as_flattened()) {
+            // K sums entries (tr m, m + mᵀ): keep them far from overflow and underflow
+            if e.abs() > 500 {
+                m64 = m64.map(|row| row.map(|x| ldexp(x, -e)));
+            }
+        }
+        let k = davenport_matrix(m64);
+        let v = match top_eigenvector(k, "from_matrix_orthogonalized", "the matrix is too far from any rotation") {
+            Ok((v, _, _)) => v,
+            Err(e @ Error::NotUnique { .. }) => dominant_entry_rotation(m64).ok_or(e)?,
+            Err(e) => return Err(e),
+        };
         let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
-        Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical())
+        Ok(Rotation::from_product(q.normalize_unchecked()).canonical())
+    }
+}
+
+/// The nearest rotation to a matrix dominated by one entry, where the q-method cannot see the
+/// rest: `m_pq` with every other entry of row `p` and column `q` at most `ε/2 |m_pq|`, and the
+/// remaining 2×2 block `B` (rows ≠ p, columns ≠ q) also far below it (`diag(1e308, 1, 1)`:
+/// Davenport's `K` then has two top eigenvalues `1e308 ± 2`, equal in floating point). The
+/// rotation must map `e_q` to `sign(m_pq) e_p` (to within `ε`), which leaves a rotation or
+/// reflection `R_B` of the plane, its kind fixed by `det R = 1`, maximising `tr(R_Bᵀ B)`:
+/// `R_B` by the angle `atan2(b₁₀ − b₀₁, b₀₀ + b₁₁)` (or the reflection at
+/// `atan2(b₀₁ + b₁₀, b₀₀ − b₁₁)`), unique unless that pair is `(0, 0)`. `None` when `m` is
+/// not of this form or the answer is not unique; else the quaternion, `[w, x, y, z]`.
+fn dominant_entry_rotation(m: Matrix3<f64>) -> Option<[f64; 4]> {
+    let (mut p, mut q) = (0, 0);
+    for i in 0..3 {
+        for j in 0..3 {
+            if m[i][j].abs() > m[p][q].abs() {
+                (p, q) = (i, j);
+            }
+        }
+    }
+    let big = m[p][q].abs();
+    if big == 0.0 || (0..3).any(|k| (k != q && m[p][k].abs() > 0.5 * f64::EPSILON * big) || (k != p && m[k][q].abs() > 0.5 * f64::EPSILON * big)) {
+        return None;
+    }
+    let (rows, cols) = (others(p), others(q));
+    let b = [[m[rows[0]][cols[0]], m[rows[0]][cols[1]]], [m[rows[1]][cols[0]], m[rows[1]][cols[1]]]];
+    let sign = m[p][q].signum();
+    for reflection in [false, true] {
+        let (y, x) = if reflection { (b[0][1] + b[1][0], b[0][0] - b[1][1]) } else { (b[1][0] - b[0][1], b[0][0] + b[1][1]) };
+        let (s, c) = y.atan2(x).sin_cos();
+        let rb = if reflection { [[c, s], [s, -c]] } else { [[c, -s], [s, c]] };
+        let mut r = [[0.0; 3]; 3];
+        r[p][q] = sign;
+        for i in 0..2 {
+            for j in 0..2 {
+                r[rows[i]][cols[j]] = rb[i][j];
+            }
+        }
+        if determinant(r) > 0.0 {
+            if x == 0.0 && y == 0.0 {
+                return None;
+            }
+            return Some(Rotation::from_matrix_unchecked(r).to_array());
+        }
+    }
+    None
+}
+
+/// The two indices of `0, 1, 2` other than `i`, in increasing order.
+fn others(i: usize) -> [usize; 2] {
+    match i {
+        0 => [1, 2],
+        1 => [0, 2],
+        _ => [0, 1],
     }
 }
 

@@ -11,7 +11,9 @@ use crate::real::{vec3, Real};
 use crate::Rotation;
 
 impl<T: Real> Rotation<T> {
-    /// The rotation by `‖φ‖` radians about `φ/‖φ‖` (the exponential map `Exp(φ)`).
+    /// The rotation by `‖φ‖` radians about `φ/‖φ‖` (the exponential map `Exp(φ)`), unit to
+    /// 2 ulp. Any finite `φ` works, also one whose norm overflows (`[1.7e308; 3]`: the angle
+    /// is then taken as `2 ‖φ/2‖`).
     ///
     /// # Errors
     /// [`Error::NonFinite`] if `φ` has NaN/∞.
@@ -27,12 +29,31 @@ impl<T: Real> Rotation<T> {
         Ok(Self::from_rotvec_unchecked(phi))
     }
 
-    /// [`from_rotvec`](Self::from_rotvec) without the finiteness check.
+    /// [`from_rotvec`](Self::from_rotvec) without the finiteness check (a NaN or ∞ in `φ`
+    /// gives NaN components).
     #[inline]
     pub fn from_rotvec_unchecked(phi: [T; 3]) -> Self {
-        let half = vec3::norm(phi) * T::lit(0.5);
+        let theta = vec3::norm(phi);
+        if !theta.is_finite() {
+            return Self::from_huge_rotvec(phi);
+        }
+        let half = theta * T::lit(0.5);
         let k = half.sinc() * T::lit(0.5);
-        Rotation::from_quaternion_unchecked(Quaternion::from_parts(half.cos(), vec3::scale(phi, k)))
+        Rotation::from_product(Quaternion::from_parts(half.cos(), vec3::scale(phi, k)))
+    }
+
+    /// `Exp(φ)` for a finite `φ` whose norm overflows: `θ/2 = ‖φ/2‖`, direction `φ/‖φ‖`.
+    #[cold]
+    fn from_huge_rotvec(phi: [T; 3]) -> Self {
+        let half_phi = vec3::scale(phi, T::lit(0.5));
+        let half = vec3::norm(half_phi);
+        match vec3::unit(half_phi) {
+            Some(k) if half.is_finite() => {
+                let (s, c) = half.sin_cos();
+                Rotation::from_product(Quaternion::from_parts(c, vec3::scale(k, s)))
+            }
+            _ => Rotation::from_quaternion_unchecked(Quaternion::new(T::nan(), T::nan(), T::nan(), T::nan())),
+        }
     }
 
     /// The rotation vector `θ k̂` with `θ ∈ [0, π]` (the logarithm map `Log(q)`); at exactly

@@ -3,19 +3,24 @@
 //! eigenvector of `M = Σ wᵢ qᵢ qᵢᵀ`. It minimises the weighted sum of squared Frobenius
 //! distances `‖R(q) − R(qᵢ)‖²`, and flipping the sign of any `qᵢ` leaves `M` unchanged.
 
-use crate::error::Error;
+use crate::error::{check_finite_element, Error};
 use crate::linalg::top_eigenvector;
 use crate::quaternion::Quaternion;
-use crate::real::Real;
+use crate::real::{ldexp, Real};
 use crate::Rotation;
 
 impl<T: Real> Rotation<T> {
-    /// The weighted chordal L2 mean of `rotations` (canonical form, `w ≥ 0`).
+    /// The weighted chordal L2 mean of `rotations` (canonical form, `w ≥ 0`), unit to 2 ulp.
+    /// Only the ratios of the weights matter: they are scaled by an exact power of two so
+    /// that the largest is in `[1, 2)`, and weights as large as `[1e308, 1e308]` (whose sum
+    /// overflows) or as small as `[5e-324, 5e-324]` give the unweighted mean.
     ///
     /// # Errors
-    /// [`Error::InvalidArgument`] for no rotations, or negative or all-zero weights;
-    /// [`Error::LengthMismatch`] for weights of another length; [`Error::NonFinite`];
-    /// [`Error::NotUnique`] when no single rotation is the mean (e.g. two rotations 180° apart).
+    /// [`Error::InvalidArgument`] for no rotations, a negative weight or all-zero weights;
+    /// [`Error::NonFinite`] for a NaN or infinite weight (these name the first bad weight,
+    /// `"weights[1] = -1"`) or rotation; [`Error::LengthMismatch`] for weights of another
+    /// length; [`Error::NotUnique`] when no single rotation is the mean (e.g. two rotations
+    /// 180° apart).
     ///
     /// ```
     /// use quatkit::Rotation;
@@ -29,11 +34,12 @@ impl<T: Real> Rotation<T> {
         if rotations.is_empty() {
             return Err(Error::InvalidArgument { what: WHAT, message: "the mean of no rotations is undefined".into() });
         }
-        super::check_weights(WHAT, "mean: weights", weights, rotations.len())?;
+        let e = super::check_weights(WHAT, "mean: weights", weights, rotations.len())?;
         let mut m = [[0.0f64; 4]; 4];
         for (n, r) in rotations.iter().enumerate() {
+            check_finite_element(WHAT, "rotations", n, &r.to_array())?;
             let q = r.to_array().map(<T as Real>::as_f64);
-            let w = weights.map_or(1.0, |w| w[n].as_f64());
+            let w = weights.map_or(1.0, |w| ldexp(w[n].as_f64(), -e));
             for i in 0..4 {
                 for j in 0..4 {
                     m[i][j] += w * q[i] * q[j];
@@ -43,7 +49,7 @@ impl<T: Real> Rotation<T> {
         let hint = "the rotations are spread so that no single one is closest to all (e.g. 180° apart)";
         let (v, _, _) = top_eigenvector(m, WHAT, hint)?;
         let q = Quaternion::new(T::lit(v[0]), T::lit(v[1]), T::lit(v[2]), T::lit(v[3]));
-        Ok(Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical())
+        Ok(Rotation::from_product(q.normalize_unchecked()).canonical())
     }
 }
 

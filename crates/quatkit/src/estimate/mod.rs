@@ -10,24 +10,41 @@ pub mod mean;
 pub mod two_vectors;
 pub mod wahba;
 
-use crate::error::{check_finite, Error};
-use crate::real::Real;
+use crate::error::{check_finite_element, Error, Num};
+use crate::real::{exponent, Real};
 
 /// `Ok` when `weights` is absent, or has `n` finite, non-negative entries not all zero.
-/// `what` names the function, `what_weights` the argument in a length error.
+/// `what` names the function, `what_weights` the argument in a length error. An error names
+/// the first bad weight: `"weights[1] = -1"`.
+///
+/// Returns the exponent `e` of the largest weight (0 without weights): the weights divided by
+/// `2^e` (exactly) lie in `[0, 2)`, so sums of them cannot overflow, `[1e308, 1e308]` included.
 pub(crate) fn check_weights<T: Real>(
     what: &'static str,
     what_weights: &'static str,
     weights: Option<&[T]>,
     n: usize,
-) -> Result<(), Error> {
-    let Some(w) = weights else { return Ok(()) };
+) -> Result<i32, Error> {
+    let Some(w) = weights else { return Ok(0) };
     if w.len() != n {
         return Err(Error::LengthMismatch { what: what_weights, expected: n, found: w.len() });
     }
-    check_finite(what, w)?;
-    if w.iter().any(|x| *x < T::zero()) || w.iter().all(|x| *x == T::zero()) {
-        return Err(Error::InvalidArgument { what, message: "weights must be non-negative and not all zero".into() });
+    let mut largest = T::zero();
+    for (i, &x) in w.iter().enumerate() {
+        check_finite_element(what, "weights", i, &[x])?;
+        if x < T::zero() {
+            return Err(Error::InvalidArgument {
+                what,
+                message: format!("weights[{i}] = {}: weights must be non-negative and not all zero", Num(x)),
+            });
+        }
+        largest = largest.max(x);
     }
-    Ok(())
+    if largest == T::zero() {
+        return Err(Error::InvalidArgument {
+            what,
+            message: format!("all {n} weights are zero: weights must be non-negative and not all zero"),
+        });
+    }
+    Ok(exponent(largest))
 }

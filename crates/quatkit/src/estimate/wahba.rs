@@ -9,10 +9,10 @@
 //! steps on the loss then polish it to the accuracy the data allow (the eigenvector alone
 //! loses digits as `λ1 − λ2` shrinks, for nearly collinear vectors).
 
-use crate::error::{check_finite, Error};
+use crate::error::{check_finite_element, Error, Num};
 use crate::linalg::{davenport_matrix, top_eigenvector};
 use crate::quaternion::Quaternion;
-use crate::real::{vec3, Real};
+use crate::real::{ldexp, max_exponent, vec3, Real};
 use crate::Rotation;
 
 impl<T: Real> Rotation<T> {
@@ -21,11 +21,18 @@ impl<T: Real> Rotation<T> {
     /// pairs 1. A single pair (or a single non-zero weight) has no unique answer; quatkit
     /// then returns the shortest arc from `b` to `a` ([`Rotation::from_two_vectors`]).
     ///
+    /// Any finite data are accepted: only the ratios of the weights matter (they are scaled by
+    /// an exact power of two, so `[1e308, 1e308]` works), and vectors far from unit length
+    /// (`1e300`, `1e-300`) are scaled by exact powers of two where a product could overflow or
+    /// underflow. The rotation is unit to 2 ulp.
+    ///
     /// # Errors
     /// [`Error::LengthMismatch`] for `a`, `b`, `weights` of different lengths;
-    /// [`Error::InvalidArgument`] for no vectors, or negative or all-zero weights;
-    /// [`Error::NonFinite`]; [`Error::NotUnique`] when the vectors do not determine the
-    /// rotation (e.g. all parallel).
+    /// [`Error::InvalidArgument`] for no vectors, or a negative weight or all-zero weights;
+    /// [`Error::NonFinite`] for a NaN/∞ weight or vector component — these name the first bad
+    /// element (`"weights[1] = -1"`, `"b[2] = [0, NaN, 1]"`); [`Error::NotUnique`] when the
+    /// vectors do not determine the rotation (e.g. all parallel); [`Error::Overflow`] when the
+    /// `rssd` itself is beyond the largest float.
     ///
     /// ```
     /// use quatkit::Rotation;
@@ -34,6 +41,8 @@ impl<T: Real> Rotation<T> {
     /// let a = b.map(|v| truth.apply(v));
     /// let (r, rssd) = Rotation::align_vectors(&a, &b, None).unwrap();
     /// assert!(r.angle_to(truth) < 1e-15 && rssd < 1e-15);
+    /// let (huge, _) = Rotation::align_vectors(&a, &b, Some(&[1e308, 1e308, 1e308])).unwrap();
+    /// assert!(huge.angle_to(truth) < 1e-15);
     /// ```
     pub fn align_vectors(a: &[[T; 3]], b: &[[T; 3]], weights: Option<&[T]>) -> Result<(Self, T), Error> {
         const WHAT: &str = "align_vectors";
@@ -43,21 +52,34 @@ impl<T: Real> Rotation<T> {
         if a.is_empty() {
             return Err(Error::InvalidArgument { what: WHAT, message: "no vectors given".into() });
         }
-        super::check_weights(WHAT, "align_vectors: weights", weights, a.len())?;
-        for (x, y) in a.iter().zip(b) {
-            check_finite(WHAT, &[x[0], x[1], x[2], y[0], y[1], y[2]])?;
+        // weights / 2^ew lie in [0, 4); ew even, so that √(2^ew) is exact
+        let ew = super::check_weights(WHAT, "align_vectors: weights", weights, a.len())?;
+        let ew = ew - ew.rem_euclid(2);
+        for (i, (x, y)) in a.iter().zip(b).enumerate() {
+            check_finite_element(WHAT, "a", i, x)?;
+            check_finite_element(WHAT, "b", i, y)?;
         }
-        let weight = |i: usize| weights.map_or(T::one(), |w| w[i]);
-        let used: Vec<usize> = (0..a.len()).filter(|&i| weight(i) > T::zero()).collect();
+        let weight = |i: usize| weights.map_or(1.0, |w| ldexp(w[i].as_f64(), -ew));
+        let used: Vec<usize> = (0..a.len()).filter(|&i| weight(i) > 0.0).collect();
+        let a64: Vec<[f64; 3]> = a.iter().map(|v| v.map(<T as Real>::as_f64)).collect();
+        let b64: Vec<[f64; 3]> = b.iter().map(|v| v.map(<T as Real>::as_f64)).collect();
+        let exponent_of = |v: &[[f64; 3]]| used.iter().filter_map(|&i| max_exponent(&v[i])).max().unwrap_or(0);
+        let (ea, eb) = (exponent_of(&a64), exponent_of(&b64));
+        let far = |e: i32| e.abs() > 400;
+        // The residuals a − R b mix a and b: scaled by one power of two (the larger), if at all.
+        let ev = if far(ea) || far(eb) { ea.max(eb) } else { 0 };
         let r = if used.len() == 1 {
             Rotation::from_two_vectors(b[used[0]], a[used[0]])?
         } else {
+            // B = Σ w a bᵀ: a and b each scaled to unit exponent where needed (R does not change)
+            let (sa, sb) = (if far(ea) { -ea } else { 0 }, if far(eb) { -eb } else { 0 });
             let mut m = [[0.0f64; 3]; 3];
             for &n in &used {
-                let w = weight(n).as_f64();
+                let w = weight(n);
+                let (x, y) = (a64[n].map(|c| ldexp(c, sa)), b64[n].map(|c| ldexp(c, sb)));
                 for i in 0..3 {
                     for j in 0..3 {
-                        m[i][j] += w * a[n][i].as_f64() * b[n][j].as_f64();
+                        m[i][j] += w * x[i] * y[j];
                     }
                 }
             }
@@ -65,18 +87,25 @@ impl<T: Real> Rotation<T> {
             let (v, _, _) = top_eigenvector(davenport_matrix(m), WHAT, hint)?;
             let r64 = Rotation::from_quaternion_unchecked(Quaternion::from_array(v).normalize_unchecked());
             let pairs: Vec<(f64, [f64; 3], [f64; 3])> =
-                used.iter().map(|&n| (weight(n).as_f64(), a[n].map(<T as Real>::as_f64), b[n].map(<T as Real>::as_f64))).collect();
+                used.iter().map(|&n| (weight(n), a64[n].map(|c| ldexp(c, -ev)), b64[n].map(|c| ldexp(c, -ev)))).collect();
             let q = refine(r64, &pairs).to_array();
             let q = Quaternion::new(T::lit(q[0]), T::lit(q[1]), T::lit(q[2]), T::lit(q[3]));
-            Rotation::from_quaternion_unchecked(q.normalize_unchecked()).canonical()
+            Rotation::from_product(q.normalize_unchecked()).canonical()
         };
+        let r64 = Rotation::from_quaternion_unchecked(Quaternion::from_array(r.to_array().map(<T as Real>::as_f64)));
         let sum: f64 = (0..a.len())
             .map(|n| {
-                let d = vec3::add(a[n], vec3::scale(r.apply(b[n]), -T::one()));
-                weight(n).as_f64() * vec3::dot(d, d).as_f64()
+                let (x, y) = (a64[n].map(|c| ldexp(c, -ev)), b64[n].map(|c| ldexp(c, -ev)));
+                let d = vec3::add(x, vec3::scale(r64.apply_unscaled(y), -1.0));
+                weight(n) * vec3::dot(d, d)
             })
             .sum();
-        Ok((r, T::lit(sum.sqrt())))
+        let rssd = T::lit(ldexp(sum.sqrt(), ew / 2 + ev));
+        if !rssd.is_finite() {
+            let value = format!("rssd = √(Σ wᵢ |aᵢ − R bᵢ|²) = {} · 2^{}", Num(sum.sqrt()), ew / 2 + ev);
+            return Err(Error::Overflow { what: "align_vectors", value });
+        }
+        Ok((r, rssd))
     }
 }
 
@@ -85,7 +114,7 @@ fn loss(r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> f64 {
     pairs
         .iter()
         .map(|&(w, a, b)| {
-            let d = vec3::add(a, vec3::scale(r.apply(b), -1.0));
+            let d = vec3::add(a, vec3::scale(r.apply_unscaled(b), -1.0));
             w * vec3::dot(d, d)
         })
         .sum()
@@ -103,7 +132,7 @@ fn refine(mut r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> Rotation
         let mut h = Matrix3::<f64>::zeros();
         let mut g = Vector3::<f64>::zeros();
         for &(w, a, b) in pairs {
-            let c = r.apply(b);
+            let c = r.apply_unscaled(b);
             let cv = Vector3::from(c);
             h += (Matrix3::identity() * cv.norm_squared() - cv * cv.transpose()) * w;
             g += Vector3::from(vec3::cross(c, vec3::add(a, vec3::scale(c, -1.0)))) * w;
@@ -112,7 +141,8 @@ fn refine(mut r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> Rotation
         if !delta.iter().all(|x| x.is_finite()) {
             break;
         }
-        let candidate = (Rotation::from_rotvec_unchecked([delta[0], delta[1], delta[2]]) * r).renormalize();
+        let step = Rotation::from_rotvec_unchecked([delta[0], delta[1], delta[2]]);
+        let candidate = Rotation::from_quaternion_unchecked(step.quaternion() * r.quaternion()).renormalize();
         let l = loss(candidate, pairs);
         if l < best {
             best = l;

@@ -3,20 +3,29 @@
 
 use super::keyframes::validate_times;
 use super::Frame;
-use crate::error::{check_finite, Error};
+use crate::error::{check_finite, nums, Error, Num};
 use crate::real::{vec3, Real};
 use crate::Rotation;
 
-/// `q ← Exp(φ) q` (world) or `q ← q Exp(φ)` (body), renormalised when the product has
-/// drifted by more than an ulp.
+/// `q ← Exp(φ) q` (world) or `q ← q Exp(φ)` (body); the product is renormalised (unit to
+/// 2 ulp, as every composition), so no drift accumulates over many steps.
 #[inline]
 fn advance<T: Real>(q: Rotation<T>, phi: [T; 3], frame: Frame) -> Rotation<T> {
     let step = Rotation::from_rotvec_unchecked(phi);
-    let next = match frame {
+    match frame {
         Frame::World => step * q,
         Frame::Body => q * step,
-    };
-    Rotation::from_nearly_unit(next.quaternion(), next.quaternion().norm())
+    }
+}
+
+/// `Ok` when the rotation vector of step `k` is finite, else [`Error::Overflow`]: `ω Δt`
+/// beyond the largest float has no meaningful angle.
+fn check_step<T: Real>(what: &'static str, k: usize, phi: &[T; 3]) -> Result<(), Error> {
+    if phi.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::Overflow { what, value: format!("the rotation vector ω Δt of the step from times[{k}] to times[{}]", k + 1) })
+    }
 }
 
 fn check_common<T: Real>(what: &'static str, times: &[T], initial: Rotation<T>, out_len: usize) -> Result<(), Error> {
@@ -24,7 +33,21 @@ fn check_common<T: Real>(what: &'static str, times: &[T], initial: Rotation<T>, 
     if out_len != times.len() {
         return Err(Error::LengthMismatch { what: "output rotations (one per time)", expected: times.len(), found: out_len });
     }
-    check_finite("initial rotation", &initial.to_array())
+    check_finite("initial rotation", &initial.to_array())?;
+    // A step t_{k+1} − t_k beyond the largest float: ω Δt has no meaningful angle (it is far
+    // beyond 2π/ε), so it is an error rather than a rotation made of rounding noise.
+    if let Some(k) = (1..times.len()).find(|&k| !(times[k] - times[k - 1]).is_finite()) {
+        return Err(Error::Overflow {
+            what,
+            value: format!(
+                "the time step times[{k}] − times[{}] = {} − ({})",
+                k - 1,
+                Num(times[k]),
+                Num(times[k - 1])
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// Integrates sampled angular velocity, held constant over each step: on
@@ -35,15 +58,18 @@ fn check_common<T: Real>(what: &'static str, times: &[T], initial: Rotation<T>, 
 ///
 /// with `q_0 = initial` (use [`Rotation::identity`] for none) and `Δt_k = t_{k+1} − t_k`.
 /// `out[k]` is `q(t_k)` as `[w, x, y, z]`; the last sample of `omega` is not used (it would
-/// act after `t_n`). Each step is one exponential and one product, renormalised when it
-/// drifts by more than an ulp: the error is rounding only, a few `10⁻¹⁶` rad per step at
-/// most (measured: well below `n·10⁻¹⁶` after `n` steps, see `tests/trajectory.rs`).
+/// act after `t_n`). Each step is one exponential and one product, renormalised (every
+/// rotation written is unit to 2 ulp): the error is rounding only, a few `10⁻¹⁶` rad per
+/// step at most (measured: well below `n·10⁻¹⁶` after `n` steps, see `tests/trajectory.rs`).
+/// Steps of `5e-324` are fine (a rotation by `ω·5e-324`: the identity to rounding), and so
+/// are huge finite rotation vectors `ω Δt`.
 ///
 /// # Errors
 /// [`Error::TooFew`] for no times; [`Error::AtIndex`] around [`Error::NonFinite`] for a
 /// non-finite time or sample; [`Error::TimesNotIncreasing`]; [`Error::LengthMismatch`]
 /// unless `omega` and `out` have `times.len()` entries; [`Error::NonFinite`] for a
-/// non-finite `initial`.
+/// non-finite `initial`; [`Error::Overflow`] for a time step `t_{k+1} − t_k`, or a rotation
+/// vector `ω_k Δt_k`, beyond the largest float (`[−1.7e308, 1.7e308]`).
 ///
 /// ```
 /// use quatkit::trajectory::{integrate_angular_velocity, Frame};
@@ -75,7 +101,9 @@ pub fn integrate_angular_velocity<T: Real>(
     out[0] = q.to_array();
     for k in 0..times.len() - 1 {
         let dt = times[k + 1] - times[k];
-        q = advance(q, vec3::scale(omega[k], dt), frame);
+        let phi = vec3::scale(omega[k], dt);
+        check_step(WHAT, k, &phi)?;
+        q = advance(q, phi, frame);
         out[k + 1] = q.to_array();
     }
     Ok(())
@@ -135,7 +163,8 @@ pub fn integrate_angular_velocity_fn<T: Real>(
 /// [`Error::LengthMismatch`] unless `out` has `times.len()` entries, [`Error::NonFinite`]
 /// for a non-finite `initial` or a non-finite value of `omega` (naming `t`),
 /// [`Error::InvalidArgument`] for a `max_step` that is not positive and finite or that asks
-/// for more than 2³² steps in one interval.
+/// for more than 2³² steps in one interval, [`Error::Overflow`] for a time step or a step's
+/// rotation vector beyond the largest float (as [`integrate_angular_velocity`]). Every rotation written is unit to 2 ulp.
 ///
 /// ```
 /// use quatkit::trajectory::{try_integrate_angular_velocity_fn, Frame};
@@ -157,7 +186,7 @@ pub fn try_integrate_angular_velocity_fn<T: Real, E: From<Error>>(
     check_common(WHAT, times, initial, out.len())?;
     if let Some(m) = max_step {
         if !(m > T::zero() && m.is_finite()) {
-            return Err(Error::InvalidArgument { what: "max_step", message: format!("must be positive and finite, got {m}") }.into());
+            return Err(Error::InvalidArgument { what: "max_step", message: format!("must be positive and finite, got {}", Num(m)) }.into());
         }
     }
     let sqrt3 = T::lit(3.0).sqrt();
@@ -168,7 +197,7 @@ pub fn try_integrate_angular_velocity_fn<T: Real, E: From<Error>>(
         if w.iter().all(|x| x.is_finite()) {
             Ok(w)
         } else {
-            Err(Error::NonFinite { what: "angular velocity function", value: format!("omega({t}) = {w:?}") }.into())
+            Err(Error::NonFinite { what: "angular velocity function", value: format!("omega({}) = {}", Num(t), nums(&w)) }.into())
         }
     };
     let mut q = initial;
@@ -183,7 +212,13 @@ pub fn try_integrate_angular_velocity_fn<T: Real, E: From<Error>>(
                 if s > T::lit(4294967296.0) {
                     return Err(Error::InvalidArgument {
                         what: "max_step",
-                        message: format!("{m} asks for {s} steps over [{t0}, {t1}] (at most 2^32 per interval)"),
+                        message: format!(
+                            "{} asks for {} steps over [{}, {}] (at most 2^32 per interval)",
+                            Num(m),
+                            Num(s),
+                            Num(t0),
+                            Num(t1)
+                        ),
                     }
                     .into());
                 }
@@ -201,8 +236,10 @@ pub fn try_integrate_angular_velocity_fn<T: Real, E: From<Error>>(
                 Frame::Body => vec3::cross(w1, w2),
             };
             let half = h * T::lit(0.5);
-            let h2 = k12 * h * h;
-            let phi: [T; 3] = core::array::from_fn(|i| half * (w1[i] + w2[i]) + h2 * comm[i]);
+            // (k12 h)(h c): no ∞·0 when h² overflows and the commutator is zero
+            let kh = k12 * h;
+            let phi: [T; 3] = core::array::from_fn(|i| half * (w1[i] + w2[i]) + kh * (h * comm[i]));
+            check_step(WHAT, k, &phi)?;
             q = advance(q, phi, frame);
         }
         out[k + 1] = q.to_array();

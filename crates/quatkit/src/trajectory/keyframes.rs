@@ -1,10 +1,17 @@
 //! Keyframes shared by the interpolators: validated, strictly increasing times; keys put on
 //! the shortest path (each key's sign chosen so that `qᵢ·qᵢ₊₁ ≥ 0`); the segment of a time
 //! by binary search.
+//!
+//! **Extreme times.** Times whose steps are huge (`[−1e308, 1e308]`: the step overflows) or
+//! tiny (`[0, 5e-324, 1e-323]`: rates `Δ/h`, `Δ/h²` overflow) are worked with internally as
+//! `τ = t 2^-e`, `e` the exponent of the largest `|t|`, an exact scaling: the rotations are
+//! those of the times given (they depend on ratios of steps only), and each derivative is
+//! scaled back by `2^-e` per order, where a value beyond the largest float is an
+//! [`Error::Overflow`].
 
 use crate::convert::rotvec::log_unit;
-use crate::error::{check_finite, Error};
-use crate::real::Real;
+use crate::error::{check_finite, Error, Num};
+use crate::real::{exponent, ldexp, max_exponent, Real};
 use crate::Rotation;
 
 /// Checks that `times` has at least `needed` entries, all finite, strictly increasing.
@@ -31,6 +38,52 @@ pub(crate) fn validate_times<T: Real>(what: &'static str, items: &'static str, t
         }
     }
     Ok(())
+}
+
+/// `times` as the interpolators and differentiators work with them: as given (exponent 0)
+/// when every step `tᵢ₊₁ − tᵢ` is within `[2^-L, 2^L]` (`L` a quarter of the type's largest
+/// exponent: 255 for `f64`, 31 for `f32`), so that rates and their squares and cubes stay in
+/// range; otherwise scaled by `2^-e` (exactly), `e` the exponent of the largest `|t|`, and `e`.
+///
+/// Errors: [`Error::InvalidArgument`] when the steps are so uneven that scaled times would
+/// coincide (their ratio is beyond the floating-point range). `times` must be validated.
+pub(crate) fn internal_times<T: Real>(what: &'static str, times: &[T]) -> Result<(Vec<T>, i32), Error> {
+    let l = exponent(T::max_value()) / 4;
+    let (lo, hi) = (ldexp(T::one(), -l), ldexp(T::one(), l));
+    let ordinary = times.windows(2).all(|w| {
+        let h = w[1] - w[0];
+        h >= lo && h <= hi
+    });
+    if ordinary {
+        return Ok((times.to_vec(), 0));
+    }
+    let e = max_exponent(times).unwrap_or(0);
+    let scaled: Vec<T> = times.iter().map(|&t| ldexp(t, -e)).collect();
+    if let Some(i) = (1..times.len()).find(|&i| scaled[i] <= scaled[i - 1]) {
+        return Err(Error::InvalidArgument {
+            what,
+            message: format!(
+                "times[{}] = {} and times[{i}] = {} are too close to tell apart on the scale of the \
+                 largest time, {}: the steps are too uneven to work with",
+                i - 1,
+                Num(times[i - 1]),
+                Num(times[i]),
+                Num(ldexp(T::one(), e))
+            ),
+        });
+    }
+    Ok((scaled, e))
+}
+
+/// `x 2^-(order·e)`: a derivative of `order` with respect to internal time
+/// ([`internal_times`]) in the units of the times given.
+#[inline]
+pub(crate) fn rescale_rate<T: Real>(x: [T; 3], e: i32, order: i32) -> [T; 3] {
+    if e == 0 {
+        x
+    } else {
+        x.map(|c| ldexp(c, -order * e))
+    }
 }
 
 /// The keys with signs flipped where needed so that consecutive quaternions have a
@@ -67,6 +120,9 @@ pub(crate) fn body_delta<T: Real>(a: Rotation<T>, b: Rotation<T>) -> [T; 3] {
 #[derive(Clone, Debug)]
 pub struct Keyframes<T> {
     times: Vec<T>,
+    /// The internal times `τ = t 2^-scale` ([`internal_times`]).
+    internal: Vec<T>,
+    scale: i32,
     keys: Vec<Rotation<T>>,
 }
 
@@ -81,13 +137,31 @@ impl<T: Real> Keyframes<T> {
         for (i, r) in rotations.iter().enumerate() {
             check_finite(what, &r.to_array()).map_err(|e| e.at(i))?;
         }
-        Ok(Keyframes { times: times.to_vec(), keys: shortest_path(rotations) })
+        let (internal, scale) = internal_times(what, times)?;
+        Ok(Keyframes { times: times.to_vec(), internal, scale, keys: shortest_path(rotations) })
     }
 
-    /// The key times.
+    /// The key times, as given.
     #[inline]
     pub(crate) fn times(&self) -> &[T] {
         &self.times
+    }
+
+    /// The exponent `e` of the internal times `τ = t 2^-e`: a derivative of order `k`
+    /// computed in internal time is `2^(k e)` times the one in the times given.
+    #[inline]
+    pub(crate) fn scale(&self) -> i32 {
+        self.scale
+    }
+
+    /// `t` in internal time.
+    #[inline]
+    fn internal(&self, t: T) -> T {
+        if self.scale == 0 {
+            t
+        } else {
+            ldexp(t, -self.scale)
+        }
     }
 
     /// The keys, on the shortest path.
@@ -102,13 +176,14 @@ impl<T: Real> Keyframes<T> {
         self.times.len() - 1
     }
 
-    /// `tᵢ₊₁ − tᵢ`.
+    /// `τᵢ₊₁ − τᵢ`, the step in internal time (`tᵢ₊₁ − tᵢ` for ordinary times).
     #[inline]
     pub(crate) fn step(&self, i: usize) -> T {
-        self.times[i + 1] - self.times[i]
+        self.internal[i + 1] - self.internal[i]
     }
 
-    /// The segment `i` with `tᵢ ≤ t < tᵢ₊₁` (the last segment for `t = tₙ`), and `t − tᵢ`.
+    /// The segment `i` with `tᵢ ≤ t < tᵢ₊₁` (the last segment for `t = tₙ`), and `τ − τᵢ`
+    /// (`t − tᵢ` for ordinary times).
     pub(crate) fn locate(&self, what: &'static str, t: T) -> Result<(usize, T), Error> {
         let (start, end) = (self.times[0], self.times[self.times.len() - 1]);
         check_finite(what, &[t])?;
@@ -116,10 +191,10 @@ impl<T: Real> Keyframes<T> {
             return Err(Error::TimeOutOfRange { what, t: t.as_f64(), start: start.as_f64(), end: end.as_f64() });
         }
         let i = self.times.partition_point(|&x| x <= t).saturating_sub(1).min(self.segments() - 1);
-        Ok((i, t - self.times[i]))
+        Ok((i, (self.internal(t) - self.internal[i]).max(T::zero())))
     }
 
-    /// `t − tᵢ` for a `t` in segment `i`'s closed interval `[tᵢ, tᵢ₊₁]`.
+    /// `τ − τᵢ` for a `t` in segment `i`'s closed interval `[tᵢ, tᵢ₊₁]`.
     pub(crate) fn on_segment(&self, what: &'static str, segment: usize, t: T) -> Result<T, Error> {
         if segment >= self.segments() {
             return Err(Error::InvalidArgument {
@@ -132,9 +207,9 @@ impl<T: Real> Keyframes<T> {
         if t < start || t > end {
             return Err(Error::InvalidArgument {
                 what,
-                message: format!("time {t} is outside segment {segment}, [{start}, {end}]"),
+                message: format!("time {} is outside segment {segment}, [{}, {}]", Num(t), Num(start), Num(end)),
             });
         }
-        Ok(t - start)
+        Ok((self.internal(t) - self.internal[segment]).max(T::zero()))
     }
 }

@@ -32,6 +32,12 @@
 //!   times are [`Error::TimesNotIncreasing`]), with as many rotations as times and at least
 //!   two keys ([`Error::TooFew`]); evaluation times must be finite and within `[t₀, tₙ]`
 //!   ([`Error::TimeOutOfRange`] names the time and the range; there is no extrapolation).
+//! * **Extreme times** work: keys at `±1e308` (whose span overflows) or `5e-324` apart are
+//!   interpolated in internal time `τ = t 2^-e` (an exact scaling, `e` the exponent of the
+//!   largest `|t|`, used only when a step is beyond `2^±255`, `2^±31` for `f32`), so rotations
+//!   are right and unit, and rates are scaled back by `2^-e` per order; one whose true value is
+//!   beyond the largest float (`Δ/5e-324`) is [`Error::Overflow`]. No result is NaN or infinite.
+//! * Every rotation returned is unit to 2 ulp (products are renormalised).
 //!
 //! ## Angular velocity and integration
 //! * [`angular_velocity`]: ω from sampled rotations, second-order finite differences of
@@ -71,7 +77,7 @@ pub use squad::Squad;
 pub use velocity::angular_velocity;
 
 use crate::batch::kernel::try_map1;
-use crate::error::Error;
+use crate::error::{self, Error};
 use crate::real::Real;
 use crate::Rotation;
 use core::str::FromStr;
@@ -203,8 +209,10 @@ pub(crate) mod sealed {
     }
 }
 
-/// `eval` with the keys put in exactly at the two ends of the segment.
-fn eval_exact<T: Real, I: sealed::Segments<T> + ?Sized>(this: &I, segment: usize, t: T, s: T, order: Order) -> Motion<T> {
+/// `eval` with the keys put in exactly at the two ends of the segment, the rates scaled from
+/// internal time to the times given, and checked: a value that is not finite (an overflow:
+/// the rates of steps of `5e-324`) is [`Error::Overflow`], never returned.
+fn eval_exact<T: Real, I: sealed::Segments<T> + ?Sized>(this: &I, segment: usize, t: T, s: T, order: Order) -> Result<Motion<T>, Error> {
     let mut m = this.eval(segment, s, order);
     let frames = this.keyframes();
     if s == T::zero() {
@@ -212,7 +220,23 @@ fn eval_exact<T: Real, I: sealed::Segments<T> + ?Sized>(this: &I, segment: usize
     } else if t == frames.times()[segment + 1] {
         m.rotation = frames.keys()[segment + 1];
     }
-    m
+    let e = frames.scale();
+    m.angular_velocity = keyframes::rescale_rate(m.angular_velocity, e, 1);
+    m.angular_acceleration = keyframes::rescale_rate(m.angular_acceleration, e, 2);
+    let finite = |v: &[T]| v.iter().all(|x| x.is_finite());
+    let bad = if !finite(&m.rotation.to_array()) {
+        Some("the rotation")
+    } else if !finite(&m.angular_velocity) {
+        Some("the angular velocity")
+    } else if !finite(&m.angular_acceleration) {
+        Some("the angular acceleration")
+    } else {
+        None
+    };
+    match bad {
+        None => Ok(m),
+        Some(quantity) => Err(Error::Overflow { what: this.name(), value: format!("{quantity} at t = {}", error::Num(t)) }),
+    }
 }
 
 /// A curve through keyframes, evaluated as rotations, angular velocities or angular
@@ -269,7 +293,9 @@ pub trait Interpolator<T: Real>: sealed::Segments<T> + Sync {
     /// (the fields above `order` are zero).
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a NaN/∞ `t`; [`Error::TimeOutOfRange`] outside `[t₀, tₙ]`.
+    /// [`Error::NonFinite`] for a NaN/∞ `t`; [`Error::TimeOutOfRange`] outside `[t₀, tₙ]`;
+    /// [`Error::Overflow`] when a requested rate is beyond the largest float (keys `5e-324`
+    /// apart).
     ///
     /// ```
     /// use quatkit::{trajectory::{Interpolator, Order, Slerp}, Rotation};
@@ -282,7 +308,7 @@ pub trait Interpolator<T: Real>: sealed::Segments<T> + Sync {
     /// ```
     fn motion(&self, t: T, order: Order) -> Result<Motion<T>, Error> {
         let (segment, s) = self.keyframes().locate(self.name(), t)?;
-        Ok(eval_exact(self, segment, t, s, order))
+        eval_exact(self, segment, t, s, order)
     }
 
     /// [`motion`](Self::motion) on a given segment `i` (from key `i` to key `i + 1`), for a
@@ -304,7 +330,7 @@ pub trait Interpolator<T: Real>: sealed::Segments<T> + Sync {
     /// ```
     fn motion_on_segment(&self, segment: usize, t: T, order: Order) -> Result<Motion<T>, Error> {
         let s = self.keyframes().on_segment(self.name(), segment, t)?;
-        Ok(eval_exact(self, segment, t, s, order))
+        eval_exact(self, segment, t, s, order)
     }
 
     /// The rotation at `t` (order 0).

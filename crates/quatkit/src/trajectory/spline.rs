@@ -3,11 +3,11 @@
 //!
 //! The construction is documented on [`RotationSpline`].
 
-use super::keyframes::{world_delta, Keyframes};
+use super::keyframes::{rescale_rate, world_delta, Keyframes};
 use super::{sealed, Interpolator, Motion, Order};
 use crate::convert::matrix::Matrix3;
-use crate::error::{check_finite, Error};
-use crate::real::{vec3, Real};
+use crate::error::{check_finite, Error, Num};
+use crate::real::{ldexp, vec3, Real};
 use crate::so3::{
     left_jacobian, left_jacobian_inv, left_jacobian_rate_term, left_jacobian_rate_term_jacobian, left_jacobian_times,
     mat_add, mat_identity, mat_inverse, mat_mul, mat_scale, mat_sub, mat_vec,
@@ -138,7 +138,10 @@ impl<T: Real> RotationSpline<T> {
     /// [`Error::AtIndex`] around [`Error::NonFinite`] (times, rotations),
     /// [`Error::TimesNotIncreasing`], as [`Slerp::new`](super::Slerp::new);
     /// [`Error::NonFinite`] for a boundary value; [`Error::NotConverged`] if no solution of
-    /// the knot equations is found (see the construction above: extreme data only).
+    /// the knot equations is found (see the construction above: extreme data only);
+    /// [`Error::Overflow`] if the equations themselves are beyond the floating-point range
+    /// (steps whose ratio is beyond it, `1e-300` next to `1`, or a boundary value that is, in
+    /// the rescaled time of extreme key times).
     ///
     /// ```
     /// use quatkit::trajectory::{Boundary, RotationSpline};
@@ -155,6 +158,23 @@ impl<T: Real> RotationSpline<T> {
                 check_finite("RotationSpline boundary condition", &v)?;
             }
         }
+        // the boundary values in internal time (see the keyframes): 2^(k e) for order k
+        let internal = |b: Boundary<T>| -> Result<Boundary<T>, Error> {
+            let (v, order) = match b {
+                Boundary::Natural => return Ok(b),
+                Boundary::AngularVelocity(v) => (v, 1),
+                Boundary::AngularAcceleration(v) => (v, 2),
+            };
+            let v = rescale_rate(v, -frames.scale(), order);
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(Error::Overflow {
+                    what: "RotationSpline boundary condition",
+                    value: format!("{b:?} over key steps as uneven as these times"),
+                });
+            }
+            Ok(if order == 1 { Boundary::AngularVelocity(v) } else { Boundary::AngularAcceleration(v) })
+        };
+        let (start, end) = (internal(start)?, internal(end)?);
         let keys = frames.keys();
         let n = frames.segments();
         let h: Vec<T> = (0..n).map(|i| frames.step(i)).collect();
@@ -207,6 +227,21 @@ impl<T: Real> RotationSpline<T> {
             }
         }
 
+        // Steps whose ratio is beyond the floating-point range (1e-300 next to 1) make the
+        // equations themselves overflow (6Δ/h²): a clear error rather than a failed solve.
+        let all_finite = |m: &[Matrix3<T>]| m.iter().flatten().flatten().all(|x| x.is_finite());
+        if !(all_finite(&lower) && all_finite(&diag) && all_finite(&upper) && rhs.iter().flatten().all(|x| x.is_finite())) {
+            let (lo, hi) = h.iter().fold((T::infinity(), T::zero()), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+            let e = frames.scale();
+            return Err(Error::Overflow {
+                what: WHAT,
+                value: format!(
+                    "the knot equations of key steps from {} to {} (too uneven: their rates and curvatures are beyond the floating-point range)",
+                    Num(ldexp(lo, e)),
+                    Num(ldexp(hi, e))
+                ),
+            });
+        }
         let system = KnotSystem { lower, diag, upper, rhs, nonlinear, delta: delta.clone(), jli: jli.clone() };
         let (w, iterations) = system.solve()?;
 
@@ -221,7 +256,8 @@ impl<T: Real> RotationSpline<T> {
                 [w[i], c2, c3, u1, d2, c3, delta[i]]
             })
             .collect();
-        Ok(RotationSpline { frames, coefficients, rates: w, iterations })
+        let rates = w.iter().map(|&r| rescale_rate(r, frames.scale(), 1)).collect();
+        Ok(RotationSpline { frames, coefficients, rates, iterations })
     }
 
     /// The Newton iterations the construction took, in all (the last update was below
@@ -239,7 +275,8 @@ impl<T: Real> RotationSpline<T> {
     }
 
     /// The angular velocities `ωₖ` at the knots (world frame, rad/s), the unknowns of the
-    /// construction.
+    /// construction (for extreme key times, scaled back from internal time: a value beyond
+    /// the largest float, which [`Interpolator::motion`] reports as an error, is `±∞` here).
     ///
     /// ```
     /// use quatkit::{trajectory::RotationSpline, Rotation};

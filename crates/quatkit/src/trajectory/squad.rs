@@ -77,7 +77,8 @@ impl<T: Real> Squad<T> {
     /// # Errors
     /// As [`Slerp::new`](super::Slerp::new): [`Error::LengthMismatch`], [`Error::TooFew`]
     /// (fewer than two keys), [`Error::AtIndex`] around [`Error::NonFinite`],
-    /// [`Error::TimesNotIncreasing`].
+    /// [`Error::TimesNotIncreasing`]; [`Error::Overflow`] for steps so uneven (`1e-40` next to
+    /// `1` in `f32`) that the tangents are beyond the floating-point range.
     ///
     /// ```
     /// use quatkit::{trajectory::Squad, Error, Rotation};
@@ -112,7 +113,7 @@ impl<T: Real> Squad<T> {
             }
         };
         let half = T::lit(0.5);
-        let segments = (0..n)
+        let segments: Vec<SquadSegment<T>> = (0..n)
             .map(|i| {
                 let (v0, v1) = (tangent(i), tangent(i + 1));
                 let out: [T; 3] = core::array::from_fn(|k| (h[i] * v0[k] - phi[i][k]) * half);
@@ -123,6 +124,17 @@ impl<T: Real> Squad<T> {
                 SquadSegment { phi: phi[i], a, psi: log_unit((a.inverse() * b).quaternion()) }
             })
             .collect();
+        // Steps whose ratio is beyond the floating-point range (1e-40 next to 1 in f32) make the
+        // tangents Δ/h overflow: a clear error here rather than non-finite control points.
+        let finite = |v: &[T]| v.iter().all(|x| x.is_finite());
+        if let Some(i) = segments.iter().position(|s| !(finite(&s.a.to_array()) && finite(&s.psi))) {
+            return Err(Error::Overflow {
+                what: "Squad",
+                value: format!(
+                    "the control points of segment {i}: the key steps are too uneven (their rates are beyond the floating-point range)"
+                ),
+            });
+        }
         Ok(Squad { frames, segments })
     }
 }

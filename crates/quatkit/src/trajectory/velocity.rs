@@ -1,8 +1,8 @@
 //! Angular velocity of sampled rotations, by finite differences of the logarithm map.
 
-use super::keyframes::validate_times;
+use super::keyframes::{internal_times, rescale_rate, validate_times};
 use super::Frame;
-use crate::error::{check_finite, Error};
+use crate::error::{check_finite, Error, Num};
 use crate::real::Real;
 use crate::Rotation;
 
@@ -41,7 +41,9 @@ fn parabola_slope<T: Real>(d1: T, f1: [T; 3], d2: T, f2: [T; 3]) -> [T; 3] {
 /// # Errors
 /// [`Error::LengthMismatch`] unless `rotations` and `out` have `times.len()` entries;
 /// [`Error::TooFew`] for fewer than two samples; [`Error::AtIndex`] around
-/// [`Error::NonFinite`] for a non-finite time or rotation; [`Error::TimesNotIncreasing`].
+/// [`Error::NonFinite`] for a non-finite time or rotation, or around [`Error::Overflow`] for
+/// a rate beyond the largest float (samples `5e-324` apart; times as far apart as `±1e308`
+/// are fine); [`Error::TimesNotIncreasing`].
 ///
 /// ```
 /// use quatkit::trajectory::{angular_velocity, Frame};
@@ -67,6 +69,10 @@ pub fn angular_velocity<T: Real>(times: &[T], rotations: &[Rotation<T>], frame: 
     for (i, r) in rotations.iter().enumerate() {
         check_finite(WHAT, &r.to_array()).map_err(|e| e.at(i))?;
     }
+    // extreme steps (1e308, 5e-324) are differenced in internal time, then scaled back
+    let (internal, scale) = internal_times(WHAT, times)?;
+    let original = times;
+    let times = &internal[..];
     let q = rotations;
     if n == 2 {
         let h = times[1] - times[0];
@@ -92,6 +98,12 @@ pub fn angular_velocity<T: Real>(times: &[T], rotations: &[Rotation<T>], frame: 
     if frame == Frame::Body {
         for (w, r) in out.iter_mut().zip(q) {
             *w = r.apply_inverse(*w);
+        }
+    }
+    for (k, w) in out.iter_mut().enumerate() {
+        *w = rescale_rate(*w, scale, 1);
+        if !w.iter().all(|x| x.is_finite()) {
+            return Err(Error::Overflow { what: WHAT, value: format!("the angular velocity at times[{k}] = {}", Num(original[k])) }.at(k));
         }
     }
     Ok(())

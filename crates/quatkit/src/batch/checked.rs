@@ -1,0 +1,162 @@
+//! Elementwise maps whose results are checked for overflow without the cost of a `Result`
+//! per element: the hot kernels (`apply`, `+ − ×`, `norm`) write every result, note the
+//! lowest index whose result is not finite although its inputs are, and report that element
+//! as [`Error::Overflow`] (wrapped in [`Error::AtIndex`]) once the batch is done. The output
+//! is then partly written, as for every failing kernel.
+//!
+//! Broadcasting and length errors are those of the other kernels: an input of length 1 is
+//! broadcast, any other length must be the output's ([`Error::LengthMismatch`]).
+
+use super::output::Output;
+use crate::error::Error;
+use crate::real::Real;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Values whose finiteness is checked: scalars and arrays of them.
+pub(crate) trait AllFinite: Copy {
+    /// `true` when every component is finite.
+    fn all_finite(&self) -> bool;
+}
+
+impl<T: Real> AllFinite for T {
+    #[inline]
+    fn all_finite(&self) -> bool {
+        self.is_finite()
+    }
+}
+
+impl<T: Real, const N: usize> AllFinite for [T; N] {
+    #[inline]
+    fn all_finite(&self) -> bool {
+        // one test on the sum first (∞ and NaN propagate; a finite sum of finite values is
+        // the common case), the components only when it fails
+        let s = self.iter().fold(T::zero(), |s, &c| s + c);
+        s.is_finite() || self.iter().all(|c| c.is_finite())
+    }
+}
+
+/// `data` against an output of length `n`: length 1 or `n`.
+fn check_len<A>(what: &'static str, data: &[A], n: usize) -> Result<(), Error> {
+    match data.len() {
+        l if l == n || l == 1 => Ok(()),
+        found => Err(Error::LengthMismatch { what, expected: n, found }),
+    }
+}
+
+/// Element `i` of a broadcast input.
+#[inline(always)]
+fn at<A: Copy>(data: &[A], i: usize) -> A {
+    if data.len() == 1 {
+        data[0]
+    } else {
+        data[i]
+    }
+}
+
+/// The lowest index noted, across threads.
+struct FirstBad(AtomicUsize);
+
+impl FirstBad {
+    fn new() -> Self {
+        FirstBad(AtomicUsize::new(usize::MAX))
+    }
+
+    #[cold]
+    fn note(&self, i: usize) {
+        self.0.fetch_min(i, Ordering::Relaxed);
+    }
+
+    fn get(self) -> Option<usize> {
+        Some(self.0.into_inner()).filter(|&i| i != usize::MAX)
+    }
+}
+
+/// `out[i] = f(a[i])`; the first `i` whose result is not finite although `a[i]` is, is
+/// `overflow(a[i])` at `i`.
+pub(crate) fn map1_finite<A, O>(
+    a: (&'static str, &[A]),
+    out: impl Output<O>,
+    f: impl Fn(A) -> O + Sync + Send,
+    overflow: impl Fn(A) -> Error,
+) -> Result<(), Error>
+where
+    A: AllFinite + Sync,
+    O: AllFinite + Send,
+{
+    let (name, a) = a;
+    check_len(name, a, out.len())?;
+    let bad = FirstBad::new();
+    out.write_each(|i| {
+        let x = at(a, i);
+        let r = f(x);
+        if !r.all_finite() && x.all_finite() {
+            bad.note(i);
+        }
+        r
+    })?;
+    match bad.get() {
+        None => Ok(()),
+        Some(i) => Err(overflow(at(a, i)).at(i)),
+    }
+}
+
+/// `out[i] = f(a[i], b[i])`; the first `i` whose result is not finite although its inputs
+/// are, is `overflow(a[i], b[i])` at `i`.
+pub(crate) fn map2_finite<A, B, O>(
+    a: (&'static str, &[A]),
+    b: (&'static str, &[B]),
+    out: impl Output<O>,
+    f: impl Fn(A, B) -> O + Sync + Send,
+    overflow: impl Fn(A, B) -> Error,
+) -> Result<(), Error>
+where
+    A: AllFinite + Sync,
+    B: AllFinite + Sync,
+    O: AllFinite + Send,
+{
+    let ((na, a), (nb, b)) = (a, b);
+    let n = out.len();
+    check_len(na, a, n)?;
+    check_len(nb, b, n)?;
+    let bad = FirstBad::new();
+    out.write_each(|i| {
+        let (x, y) = (at(a, i), at(b, i));
+        let r = f(x, y);
+        if !r.all_finite() && x.all_finite() && y.all_finite() {
+            bad.note(i);
+        }
+        r
+    })?;
+    match bad.get() {
+        None => Ok(()),
+        Some(i) => Err(overflow(at(a, i), at(b, i)).at(i)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::output::{Append, PARALLEL_THRESHOLD};
+    use super::*;
+
+    #[test]
+    fn the_first_overflow_is_reported_in_parallel_too() {
+        let n = PARALLEL_THRESHOLD * 3;
+        let mut x = vec![1.0f64; n];
+        for i in [n - 5, 40_000, 70_001] {
+            x[i] = 1e308;
+        }
+        let overflow = |v: f64| Error::Overflow { what: "t", value: format!("{v:e}") };
+        let mut out = vec![0.0; n];
+        let err = map1_finite(("x", &x), &mut out, |v| v * 10.0, overflow).unwrap_err();
+        assert_eq!(err.index(), Some(40_000));
+        assert_eq!(err.to_string(), "element 40000: t: the result overflows (its magnitude is beyond the largest finite float) for 1e308");
+        let mut fresh = Vec::new();
+        let err = map2_finite(("x", &x), ("y", &[10.0]), Append::new(&mut fresh, n), |v, s| v * s, |v, _| overflow(v)).unwrap_err();
+        assert_eq!(err.index(), Some(40_000));
+        // non-finite input is not an overflow; lengths are checked as in the other kernels
+        map1_finite(("x", &[f64::NAN]), &mut [0.0], |v| v, overflow).unwrap();
+        let e = map2_finite(("x", &x[..2]), ("y", &[1.0]), &mut out, |v, s| v * s, |v, _| overflow(v)).unwrap_err();
+        assert_eq!(e, Error::LengthMismatch { what: "x", expected: n, found: 2 });
+        assert!([1e308f64, 1e308, 0.0].all_finite() && ![1e308f64, f64::INFINITY].all_finite());
+    }
+}
