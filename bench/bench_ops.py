@@ -19,7 +19,10 @@ import json
 import sys
 import timeit
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # --compare needs only the JSON files
+    np = None
 
 
 def best(fn, number: int, repeat: int = 5) -> float:

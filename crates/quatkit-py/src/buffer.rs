@@ -15,7 +15,7 @@ use quatkit::Error;
 use std::marker::PhantomData;
 
 /// From this size on, results get a huge-page memory map (NumPy: `1 << 22`).
-const MAP_THRESHOLD_BYTES: usize = 1 << 22;
+const MAP_THRESHOLD_BYTES: usize = 32 << 20;
 
 /// The elements of a result: a `Vec`, or a memory map holding `len` of them.
 pub enum Buffer<E> {

@@ -218,6 +218,7 @@ pub(crate) fn nums<T: crate::Real>(xs: &[T]) -> String {
 }
 
 /// `Ok(())` when every value is finite, otherwise `Error::NonFinite` naming `what`.
+#[inline]
 pub(crate) fn check_finite<T: crate::Real>(what: &'static str, values: &[T]) -> Result<(), Error> {
     if values.iter().all(|v| v.is_finite()) {
         Ok(())

@@ -173,9 +173,24 @@ impl<T: Real> Quaternion<T> {
     /// assert_eq!(Quaternion::new(1e308, 1e308, 1e308, 1e308).normalize().unwrap(), Quaternion::new(0.5, 0.5, 0.5, 0.5));
     /// assert!(Quaternion::<f64>::zero().normalize().is_err());
     /// ```
+    #[inline]
     pub fn normalize(self) -> Result<Self, Error> {
+        // hot path, small enough to inline into batch loops: a finite, not tiny norm means
+        // finite components (NaN or ∞ makes the norm NaN or ∞)
+        let n = self.norm();
+        if n.is_finite() && n >= T::min_positive_value() / T::epsilon() {
+            return Ok(self / n);
+        }
+        self.normalize_slow()
+    }
+
+    /// [`normalize`](Self::normalize) off its hot path: non-finite input, zero, or a norm
+    /// that overflows or is tiny.
+    #[cold]
+    #[inline(never)]
+    fn normalize_slow(self) -> Result<Self, Error> {
         check_finite("normalize", &self.to_array())?;
-        self.unit_or_none().ok_or(Error::ZeroQuaternion { what: "normalize" })
+        self.unit_or_none().ok_or_else(|| Error::ZeroQuaternion { what: "normalize" })
     }
 
     /// `q/‖q‖` for a finite `q`, overflow- and underflow-safe; `None` for `q = 0`.
@@ -287,7 +302,16 @@ impl<T: Real> Quaternion<T> {
             let x = if self.w < T::zero() { T::PI() } else { T::zero() };
             return Quaternion::new(w, x, T::zero(), T::zero());
         }
-        Quaternion::from_parts(w, vec3::scale(v, nv.atan2(self.w) / nv))
+        let angle = nv.atan2(self.w);
+        let factor = angle / nv;
+        if factor.is_finite() {
+            return Quaternion::from_parts(w, vec3::scale(v, factor));
+        }
+        // ‖v‖ subnormal: angle/‖v‖ overflows, so take the direction first (exact scaling)
+        match vec3::unit(v) {
+            Some(u) => Quaternion::from_parts(w, vec3::scale(u, angle)),
+            None => Quaternion::new(w, T::zero(), T::zero(), T::zero()),
+        }
     }
 
     /// The real power `q^t = exp(t ln q)` (principal branch, as [`ln`](Self::ln)).

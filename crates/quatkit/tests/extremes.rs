@@ -817,3 +817,14 @@ fn error_messages_print_numbers_short() {
     assert!(msgs[2].contains("-1e300"), "{}", msgs[2]);
     assert!(msgs[6].contains("1e308"), "{}", msgs[6]);
 }
+
+/// `ln` of a quaternion whose vector part is subnormal: the direction is taken before the
+/// angle is applied (`angle / ‖v‖` overflows), so the answer is finite: `[ln‖q‖, (π/2) v̂]`.
+#[test]
+fn ln_of_a_subnormal_vector_part_is_finite() {
+    let q = quatkit::Quaternion::new(0.0, 5e-324, 0.0, 0.0f64).ln();
+    assert_eq!(q.to_array(), [(5e-324f64).ln(), std::f64::consts::FRAC_PI_2, 0.0, 0.0]);
+    let q = quatkit::Quaternion::new(0.0, 1e-45, 1e-45, 0.0f32).ln();
+    assert!(q.to_array().iter().all(|c| c.is_finite()), "{q:?}");
+    assert!((q.x - std::f32::consts::FRAC_PI_2 * std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6, "{q:?}");
+}
