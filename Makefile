@@ -9,7 +9,7 @@ export PYO3_PYTHON := $(VPY)
 export VIRTUAL_ENV := $(abspath $(VENV))
 PIP    := $(VPY) -m pip -q --disable-pip-version-check
 
-.PHONY: venv build test test-rust test-python demo bench clean
+.PHONY: venv build test test-rust lint test-python demo bench clean
 
 venv: $(STAMP)
 
@@ -25,10 +25,14 @@ build: venv
 # The core's tests and the pytest suite. --show-output prints the worst errors the accuracy
 # tests measured ([accuracy] lines), the drift and the KS statistics. The proptest seed is
 # fixed here so that CI is reproducible; plain `cargo test` explores new cases every run.
-test: test-rust test-python
+test: test-rust lint test-python
 
 test-rust:
 	PROPTEST_RNG_SEED=20261213 cargo test --workspace --exclude quatkit-py -- --show-output
+
+# clippy on every crate and target, warnings as errors (the bindings need the venv's Python).
+lint: venv
+	cargo clippy --workspace --all-targets --quiet -- -D warnings
 
 test-python: build
 	$(VPY) -m pytest -q tests --hypothesis-seed=20261213

@@ -149,7 +149,7 @@ pub fn reshape(data: &Quats, args: &Bound<'_, PyTuple>) -> PyResult<Quats> {
     }
     let known = count(CTX, &shape)?;
     if let Some(k) = infer {
-        if known == 0 || n % known != 0 {
+        if known == 0 || !n.is_multiple_of(known) {
             return Err(PyValueError::new_err(format!("{CTX}: cannot reshape {n} elements of shape {} to {dims:?}", format_shape(data.shape()))));
         }
         shape[k] = n / known;

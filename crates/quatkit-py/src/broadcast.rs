@@ -21,8 +21,11 @@ pub fn expand<'a, E: Copy>(ctx: &str, x: Operand<'a, E>, shape: &[usize]) -> PyR
     broadcast_to(x.0, x.1, shape).map_err(|e| core_error(ctx, shape, e))
 }
 
+/// The result shape and two operands as kernel inputs.
+pub type Pair<'a, A, B> = (Vec<usize>, Cow<'a, [A]>, Cow<'a, [B]>);
+
 /// Two operands broadcast together: the result shape and both as kernel inputs.
-pub fn pair<'a, A: Copy, B: Copy>(ctx: &str, a: Operand<'a, A>, b: Operand<'a, B>) -> PyResult<(Vec<usize>, Cow<'a, [A]>, Cow<'a, [B]>)> {
+pub fn pair<'a, A: Copy, B: Copy>(ctx: &str, a: Operand<'a, A>, b: Operand<'a, B>) -> PyResult<Pair<'a, A, B>> {
     let shape = shape_of(ctx, &[a.1, b.1])?;
     Ok((expand(ctx, a, &shape)?, expand(ctx, b, &shape)?)).map(|(x, y)| (shape, x, y))
 }

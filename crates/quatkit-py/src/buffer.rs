@@ -53,6 +53,11 @@ impl<E: bytemuck::Pod> Buffer<E> {
         self.as_slice().len()
     }
 
+    /// `true` for no elements.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// `n` elements written by `kernel`, in a buffer of the right kind for their size.
     ///
     /// # Errors

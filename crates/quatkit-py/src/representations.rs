@@ -134,6 +134,23 @@ fn davenport_axes<T: Elem>(axes: &Floats<'_, T>, order: &str, ctx: &str) -> PyRe
     DavenportAxes::new(axes.rows::<3>()?, intrinsic).map_err(|e| value_error(ctx, e))
 }
 
+/// How `mean(axis=...)` groups the rotations: the kept axes first, the reduced ones last.
+#[derive(Clone, Copy)]
+struct MeanPlan<'a> {
+    /// The rotations' shape.
+    shape: &'a [usize],
+    /// The reduced axes, sorted.
+    reduced: &'a [usize],
+    /// The axis order that puts the reduced axes last.
+    perm: &'a [usize],
+    /// The result's shape (the kept axes).
+    out_shape: &'a [usize],
+    /// `perm` is the identity (no transposition needed).
+    identity: bool,
+    /// `axis` was one int (weights may then be one per element along it).
+    int_axis: bool,
+}
+
 fn wrap<T: Elem>(b: Batch<T>) -> PyRotation {
     PyRotation { data: T::wrap(b) }
 }
@@ -485,8 +502,9 @@ impl PyRotation {
             py: Python<'_>,
             b: &Batch<T>,
             weights: Option<&Bound<'_, PyAny>>,
-            (shape, reduced, perm, out_shape, identity, int_axis): (&[usize], &[usize], &[usize], &[usize], bool, bool),
+            plan: &MeanPlan<'_>,
         ) -> PyResult<PyRotation> {
+            let MeanPlan { shape, reduced, perm, out_shape, identity, int_axis } = *plan;
             let nd = shape.len();
             let xw = match weights {
                 Some(w) => Some(floats::<T>(w, &format!("{CTX}: weights"))?),
@@ -532,6 +550,7 @@ impl PyRotation {
             }
             Ok(wrap(quats(py, CTX, out_shape, |o| batch::mean(&q, w.as_deref(), o))?))
         }
-        dispatch!(&self.data, b => typed(py, b, weights, (&shape, &reduced, &perm, &out_shape, identity, int_axis)))
+        let plan = MeanPlan { shape: &shape, reduced: &reduced, perm: &perm, out_shape: &out_shape, identity, int_axis };
+        dispatch!(&self.data, b => typed(py, b, weights, &plan))
     }
 }

@@ -563,7 +563,7 @@ impl PyRotation {
             None if degrees => 1e-8f64.to_degrees(),
             None => 1e-8,
         };
-        if !(tol >= 0.0) || tol.is_infinite() {
+        if !tol.is_finite() || tol < 0.0 {
             return Err(PyValueError::new_err(format!("{CTX}: atol must be a finite non-negative number, got {}", crate::errors::num(tol))));
         }
         let tol = if degrees { tol.to_radians() } else { tol };

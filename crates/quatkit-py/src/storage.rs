@@ -135,6 +135,11 @@ impl<T: Elem> Batch<T> {
         self.items().len()
     }
 
+    /// `true` for a batch of no quaternions (a shape with a 0).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// The single quaternion of a shape-`()` batch.
     pub fn single(&self) -> Option<[T; 4]> {
         match (&self.items, self.shape.is_empty()) {
@@ -200,6 +205,11 @@ impl Quats {
     /// The number of quaternions.
     pub fn len(&self) -> usize {
         dispatch!(self, b => b.len())
+    }
+
+    /// `true` for no quaternions.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
 
     /// `true` for one quaternion of shape `()`.

@@ -171,12 +171,15 @@ macro_rules! with_interp {
     };
 }
 
+/// A spline's `start` and `end` arguments (`None` for Slerp and Squad).
+type SplineEnds<'a, 'py> = Option<(Option<&'a Bound<'py, PyAny>>, Option<&'a Bound<'py, PyAny>>)>;
+
 /// Builds the core interpolator of precision `T` from Python `times` and the key batch.
 fn build_typed<T: IElem>(
     times: &Bound<'_, PyAny>,
     b: &Batch<T>,
     kind: &'static str,
-    spline_ends: Option<(Option<&Bound<'_, PyAny>>, Option<&Bound<'_, PyAny>>)>,
+    spline_ends: SplineEnds<'_, '_>,
 ) -> PyResult<Interp> {
     let tarr = times_of::<T>(times, kind)?;
     let ts = tarr.values()?;
@@ -200,7 +203,7 @@ fn build(
     times: &Bound<'_, PyAny>,
     rotations: &Bound<'_, PyAny>,
     kind: &'static str,
-    spline_ends: Option<(Option<&Bound<'_, PyAny>>, Option<&Bound<'_, PyAny>>)>,
+    spline_ends: SplineEnds<'_, '_>,
 ) -> PyResult<PyInterpolator> {
     let inner = match rotations_of(rotations, kind)? {
         Quats::F64(b) => build_typed(times, b, kind, spline_ends)?,

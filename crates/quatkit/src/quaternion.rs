@@ -190,7 +190,7 @@ impl<T: Real> Quaternion<T> {
     #[inline(never)]
     fn normalize_slow(self) -> Result<Self, Error> {
         check_finite("normalize", &self.to_array())?;
-        self.unit_or_none().ok_or_else(|| Error::ZeroQuaternion { what: "normalize" })
+        self.unit_or_none().ok_or(Error::ZeroQuaternion { what: "normalize" })
     }
 
     /// `q/‖q‖` for a finite `q`, overflow- and underflow-safe; `None` for `q = 0`.
