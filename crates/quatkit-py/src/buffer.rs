@@ -17,12 +17,15 @@ use std::marker::PhantomData;
 /// From this size on, results get a huge-page memory map (NumPy: `1 << 22`).
 const MAP_THRESHOLD_BYTES: usize = 32 << 20;
 
+/// Transparent huge pages are 2 MiB: the data starts at that alignment inside the map.
+const HUGE_PAGE: usize = 2 << 20;
+
 /// The elements of a result: a `Vec`, or a memory map holding `len` of them.
 pub enum Buffer<E> {
     /// A small result.
     Heap(Vec<E>),
     /// A large result: `len` elements at the start of `map`.
-    Mapped { map: MmapMut, len: usize, element: PhantomData<E> },
+    Mapped { map: MmapMut, offset: usize, len: usize, element: PhantomData<E> },
 }
 
 impl<E: bytemuck::Pod> Buffer<E> {
@@ -36,7 +39,7 @@ impl<E: bytemuck::Pod> Buffer<E> {
         match self {
             Buffer::Heap(v) => v,
             // the map is page-aligned and holds at least `len` elements (see `fill`)
-            Buffer::Mapped { map, len, .. } => &bytemuck::cast_slice(&map[..])[..*len],
+            Buffer::Mapped { map, offset, len, .. } => &bytemuck::cast_slice(&map[*offset..])[..*len],
         }
     }
 
@@ -44,7 +47,7 @@ impl<E: bytemuck::Pod> Buffer<E> {
     pub fn as_mut_slice(&mut self) -> &mut [E] {
         match self {
             Buffer::Heap(v) => v,
-            Buffer::Mapped { map, len, .. } => &mut bytemuck::cast_slice_mut(&mut map[..])[..*len],
+            Buffer::Mapped { map, offset, len, .. } => &mut bytemuck::cast_slice_mut(&mut map[*offset..])[..*len],
         }
     }
 
@@ -69,15 +72,17 @@ impl<E: bytemuck::Pod> Buffer<E> {
             kernel(Dest::Append(Append::new(&mut v, n))).map_err(BufferError::Kernel)?;
             return Ok(Buffer::Heap(v));
         }
-        let mut map = MmapMut::map_anon(bytes).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+        // one huge page more than needed, so that the data can start on a huge-page boundary
+        let mut map = MmapMut::map_anon(bytes + HUGE_PAGE).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+        let offset = map.as_ptr().align_offset(HUGE_PAGE).min(HUGE_PAGE);
         #[cfg(target_os = "linux")]
         {
             // advisory only: without transparent huge pages the map works with small pages
-            let _ = map.advise(memmap2::Advice::HugePage);
+            let _ = map.advise_range(memmap2::Advice::HugePage, offset, bytes);
         }
-        let slots: &mut [E] = bytemuck::try_cast_slice_mut(&mut map[..]).map_err(|e| BufferError::Memory(crate::errors::internal(e)))?;
+        let slots: &mut [E] = bytemuck::try_cast_slice_mut(&mut map[offset..offset + bytes]).map_err(|e| BufferError::Memory(crate::errors::internal(e)))?;
         kernel(Dest::Slice(slots)).map_err(BufferError::Kernel)?;
-        Ok(Buffer::Mapped { map, len: n, element: PhantomData })
+        Ok(Buffer::Mapped { map, offset, len: n, element: PhantomData })
     }
 }
 
@@ -103,10 +108,10 @@ impl<E: bytemuck::Pod> Buffer<E> {
                 let flat: Vec<T> = bytemuck::allocation::try_cast_vec(v).map_err(|(e, _)| crate::errors::internal(e))?;
                 crate::output::numpy_from_flat(py, flat, dims)
             }
-            Buffer::Mapped { map, len, .. } => {
+            Buffer::Mapped { map, offset, len, .. } => {
                 let n = len * size_of::<E>() / size_of::<T>();
                 let owner = Bound::new(py, MappedResult { _map: map })?;
-                let flat: &[T] = &bytemuck::try_cast_slice(&owner.get()._map[..]).map_err(crate::errors::internal)?[..n];
+                let flat: &[T] = &bytemuck::try_cast_slice(&owner.get()._map[offset..]).map_err(crate::errors::internal)?[..n];
                 crate::storage::lend_to_numpy(flat, &dims, owner.clone().into_any(), true)
             }
         }

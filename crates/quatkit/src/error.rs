@@ -223,8 +223,15 @@ pub(crate) fn check_finite<T: crate::Real>(what: &'static str, values: &[T]) -> 
     if values.iter().all(|v| v.is_finite()) {
         Ok(())
     } else {
-        Err(Error::NonFinite { what, value: nums(values) })
+        Err(non_finite(what, values))
     }
+}
+
+/// The error of [`check_finite`], built out of line (kept off the hot loops it guards).
+#[cold]
+#[inline(never)]
+fn non_finite<T: crate::Real>(what: &'static str, values: &[T]) -> Error {
+    Error::NonFinite { what, value: nums(values) }
 }
 
 /// `Ok(())` when every value of `values`, the element `name[index]` of a list, is finite;

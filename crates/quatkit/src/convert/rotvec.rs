@@ -24,6 +24,7 @@ impl<T: Real> Rotation<T> {
     /// assert_eq!(r.to_array(), [1.0, 5e-301, 0.0, 0.0]);
     /// assert_eq!(r.to_rotvec(), [1e-300, 0.0, 0.0]);
     /// ```
+    #[inline]
     pub fn from_rotvec(phi: [T; 3]) -> Result<Self, Error> {
         check_finite("from_rotvec", &phi)?;
         Ok(Self::from_rotvec_unchecked(phi))
