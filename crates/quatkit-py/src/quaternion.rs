@@ -7,7 +7,6 @@ use crate::broadcast::pair;
 use crate::errors::{internal, mixed_precision};
 use crate::input::{any_floats, check_finite, dtype_arg, finite_as, is_float32, real_scalar, Floats, Precision, Reals};
 use crate::output::{quats, reals};
-use crate::rotation::PyRotation;
 use crate::storage::{Batch, Elem, Quats};
 use crate::{array_methods, dispatch, dispatch_floats};
 use numpy::{PyUntypedArray, PyUntypedArrayMethods};
@@ -112,9 +111,6 @@ fn binop(py: Python<'_>, a: &Quats, other: &Bound<'_, PyAny>, op: Op, reflected:
             (Quats::F32(x), Quats::F32(y)) => Quats::F32(if reflected { quat_op(py, op, y, x)? } else { quat_op(py, op, x, y)? }),
             _ => return Err(mixed_precision(op.context(), "quaternions", a.dtype_name(), b.dtype_name())),
         }));
-    }
-    if other.cast::<PyRotation>().is_ok() {
-        return Ok(None);
     }
     let what = format!("{}: the real operand", op.context());
     dispatch!(a, q => match Reals::parse(other, &what)? {
