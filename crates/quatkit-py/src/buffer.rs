@@ -1,11 +1,11 @@
 //! Result buffers: where a kernel's output lives, owned by Rust.
 //!
-//! Small results are a `Vec` filled by [`Append`] (each element written once, no zero fill).
-//! Large ones (from 4 MiB, NumPy's own threshold) are an anonymous memory map advised to
-//! use transparent huge pages, as NumPy does for its arrays: the OS hands out pages that
-//! are already zero — so the kernel can write them in place without a fill pass — and a
-//! 2 MiB page costs one fault where 4 KiB pages cost 512 (measured: ~12× fewer faults per
-//! 10⁶-element compose). Both allocate fallibly: failure is a `MemoryError`.
+//! Results are a `Vec` filled by [`Append`] (each element written once, no zero fill); from
+//! 4 MiB (NumPy's threshold) its untouched capacity is advised to use transparent huge pages,
+//! as NumPy does for its arrays: a 2 MiB page costs one fault where 4 KiB pages cost 512
+//! (measured: 16 faults per 32 MB result instead of ~300, the same as NumPy). From 32 MiB
+//! (where malloc itself maps fresh memory) a result is an anonymous huge-page memory map
+//! whose zero pages the kernel writes in place. Both allocate fallibly: `MemoryError`.
 
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
@@ -16,6 +16,27 @@ use std::marker::PhantomData;
 
 /// From this size on, results get a huge-page memory map (NumPy: `1 << 22`).
 const MAP_THRESHOLD_BYTES: usize = 32 << 20;
+
+/// From this size on, heap results are advised to use huge pages, as NumPy does for its own
+/// arrays (`1 << 22`): one fault per 2 MiB instead of per 4 KiB, taken by the threads that write.
+const HUGE_PAGE_ADVICE_BYTES: usize = 1 << 22;
+
+/// Asks the kernel to back the (not yet touched) memory of `spare` with transparent huge pages.
+#[cfg(target_os = "linux")]
+fn advise_huge_pages<E>(spare: &mut [std::mem::MaybeUninit<E>]) {
+    let start = spare.as_mut_ptr() as usize;
+    let end = start + std::mem::size_of_val(spare);
+    let first = start.next_multiple_of(HUGE_PAGE); // madvise wants page-aligned ranges
+    if first < end {
+        let len = (end - first) / HUGE_PAGE * HUGE_PAGE;
+        // SAFETY: [first, first + len) lies inside the allocation `spare` borrows mutably, and
+        // MADV_HUGEPAGE is advisory (it changes how untouched pages are backed, never contents).
+        let _ = unsafe { libc::madvise(first as *mut libc::c_void, len, libc::MADV_HUGEPAGE) };
+    }
+}
+
+#[cfg(not(target_os = "linux"))]
+fn advise_huge_pages<E>(_spare: &mut [std::mem::MaybeUninit<E>]) {}
 
 /// Transparent huge pages are 2 MiB: the data starts at that alignment inside the map.
 const HUGE_PAGE: usize = 2 << 20;
@@ -69,6 +90,10 @@ impl<E: bytemuck::Pod> Buffer<E> {
         let bytes = n.checked_mul(size_of::<E>()).ok_or_else(|| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
         if bytes < MAP_THRESHOLD_BYTES {
             let mut v = Vec::new();
+            v.try_reserve_exact(n).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+            if bytes >= HUGE_PAGE_ADVICE_BYTES {
+                advise_huge_pages(v.spare_capacity_mut());
+            }
             kernel(Dest::Append(Append::new(&mut v, n))).map_err(BufferError::Kernel)?;
             return Ok(Buffer::Heap(v));
         }

@@ -17,8 +17,9 @@
 //! | `so3` | the SO(3) Jacobians |
 //!
 //! Safety: no panic crosses into Python (allocation failure is `MemoryError`, impossible
-//! shapes `ValueError`); the one `unsafe` expression lends Rust-owned memory to NumPy
-//! (`storage::lend_to_numpy`), with its SAFETY comment.
+//! shapes `ValueError`). Two `unsafe` expressions, each with its SAFETY comment: lending
+//! Rust-owned memory to NumPy (`storage::lend_to_numpy`) and the huge-page advice for large
+//! results (`buffer::advise_huge_pages`, an advisory `madvise`).
 
 #![deny(clippy::undocumented_unsafe_blocks)]
 

@@ -227,7 +227,7 @@ impl Quats {
 /// memory and keeps it in place while it lives. `writeable = false` for shared data (the
 /// array, and for more than rust-numpy's 32 dimensions the flat array NumPy reshapes, are
 /// made read-only before Python sees them); `true` only where the array is the memory's
-/// sole user (a result handed to the caller). The one `unsafe` of the bindings.
+/// sole user (a result handed to the caller).
 pub fn lend_to_numpy<'py, T: Element>(flat: &[T], dims: &[usize], owner: Bound<'py, PyAny>, writeable: bool) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
     let wide = dims.len() > 32;
     let view_dims = if wide { vec![flat.len()] } else { dims.to_vec() };
