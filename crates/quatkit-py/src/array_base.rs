@@ -85,7 +85,7 @@ pub fn getitem(py: Python<'_>, data: &Quats, key: &Bound<'_, PyAny>, name: &str)
         if let Ok(i) = key.extract::<isize>() {
             let j = if i < 0 { i.checked_add_unsigned(n) } else { Some(i) };
             return match j.and_then(|j| usize::try_from(j).ok()).filter(|&j| j < n) {
-                Some(j) => Ok(dispatch!(data, b => T_wrap(Batch::one(b.items()[j])))),
+                Some(j) => Ok(dispatch!(data, b => Quats::from(Batch::one(b.items()[j])))),
                 None => Err(PyIndexError::new_err(format!("index {i} is out of bounds for a {name} of shape ({n},)"))),
             };
         }
@@ -102,13 +102,7 @@ pub fn getitem(py: Python<'_>, data: &Quats, key: &Bound<'_, PyAny>, name: &str)
         }
         e
     })?;
-    Ok(dispatch!(data, b => T_wrap(batch_from_view(b, &res, name)?)))
-}
-
-/// `Elem::wrap` with the element type inferred from the batch.
-#[allow(non_snake_case)]
-fn T_wrap<T: Elem>(b: Batch<T>) -> Quats {
-    T::wrap(b)
+    Ok(dispatch!(data, b => Quats::from(batch_from_view(b, &res, name)?)))
 }
 
 /// Element `i` along the first axis (for iteration).
@@ -117,7 +111,7 @@ pub fn item(data: &Quats, i: usize) -> PyResult<Quats> {
         let rest = &b.shape()[1..];
         let m = rest.iter().product::<usize>();
         let items = b.items().get(i * m..(i + 1) * m).ok_or_else(|| internal("iteration past the end"))?;
-        Ok(T_wrap(Batch::new(vec_copy(items, "iteration")?, rest)?))
+        Ok(Quats::from(Batch::new(vec_copy(items, "iteration")?, rest)?))
     })
 }
 
@@ -154,7 +148,7 @@ pub fn reshape(data: &Quats, args: &Bound<'_, PyTuple>) -> PyResult<Quats> {
         }
         shape[k] = n / known;
     }
-    dispatch!(data, b => b.with_shape(&shape).map(T_wrap).map_err(|e| {
+    dispatch!(data, b => b.with_shape(&shape).map(Quats::from).map_err(|e| {
         PyValueError::new_err(format!("{CTX}: cannot reshape shape {} to {dims:?}: {}", format_shape(data.shape()), e.value(args.py())))
     }))
 }

@@ -14,7 +14,8 @@ use quatkit::batch::{Append, Output};
 use quatkit::Error;
 use std::marker::PhantomData;
 
-/// From this size on, results get a huge-page memory map (NumPy: `1 << 22`).
+/// From this size on, results get a huge-page memory map (where malloc would map fresh
+/// 4 KiB pages anyway: glibc's largest dynamic mmap threshold on 64-bit).
 const MAP_THRESHOLD_BYTES: usize = 32 << 20;
 
 /// From this size on, heap results are advised to use huge pages, as NumPy does for its own
@@ -50,11 +51,6 @@ pub enum Buffer<E> {
 }
 
 impl<E: bytemuck::Pod> Buffer<E> {
-    /// A buffer from a `Vec` (for results built element by element).
-    pub fn from_vec(v: Vec<E>) -> Self {
-        Buffer::Heap(v)
-    }
-
     /// The elements.
     pub fn as_slice(&self) -> &[E] {
         match self {

@@ -31,9 +31,10 @@ pub fn numpy_attr<'py>(py: Python<'py>, name: &'static str) -> PyResult<&'py Bou
         "array" => &ARRAY,
         "float32" => &FLOAT32,
         "generic" => &GENERIC,
-        _ => &DTYPE,
+        "dtype" => &DTYPE,
+        other => return Err(crate::errors::internal(format!("numpy.{other} is not cached"))),
     };
-    cell.import(py, "numpy", if std::ptr::eq(cell, &DTYPE) { "dtype" } else { name })
+    cell.import(py, "numpy", name)
 }
 
 /// The precision of a batch or an argument.
@@ -173,24 +174,23 @@ pub fn floats<'py, T: Elem>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Flo
             )))
         }
     };
-    let contiguous = typed.filter(|a| a.is_c_contiguous() && is_aligned(a.as_untyped()));
-    let typed = match contiguous {
-        Some(a) => a,
-        None => {
-            // a real copy: `ascontiguousarray` keeps a contiguous but misaligned array as it is
-            let kw = PyDict::new(py);
-            kw.set_item("dtype", T::NAME)?;
-            kw.set_item("order", "C")?;
-            kw.set_item("copy", true)?;
-            numpy_attr(py, "array")?.call((arr,), Some(&kw))?.cast_into::<PyArrayDyn<T>>()?
-        }
+    let read = |a: Bound<'py, PyArrayDyn<T>>| {
+        a.try_readonly().map_err(|e| PyValueError::new_err(format!("{what}: cannot read the array: {e}")))
     };
-    let array = typed.try_readonly().map_err(|e| PyValueError::new_err(format!("{what}: cannot read the array: {e}")))?;
-    Ok(Floats { array })
-}
-
-fn is_aligned(a: &Bound<'_, PyUntypedArray>) -> bool {
-    a.getattr("flags").and_then(|f| f.getattr("aligned")).and_then(|v| v.extract::<bool>()).unwrap_or(false)
+    // borrowed as it is when C-contiguous and aligned (rust-numpy's `as_slice` checks both)
+    if let Some(a) = typed.filter(|a| a.is_c_contiguous()) {
+        let array = read(a)?;
+        if array.as_slice().is_ok() {
+            return Ok(Floats { array });
+        }
+    }
+    // a real copy: `ascontiguousarray` keeps a contiguous but misaligned array as it is
+    let kw = PyDict::new(py);
+    kw.set_item("dtype", T::NAME)?;
+    kw.set_item("order", "C")?;
+    kw.set_item("copy", true)?;
+    let copy = numpy_attr(py, "array")?.call((arr,), Some(&kw))?.cast_into::<PyArrayDyn<T>>()?;
+    Ok(Floats { array: read(copy)? })
 }
 
 /// `obj` as a float array of its own precision (`want` if given: then as [`floats`]).

@@ -1,7 +1,7 @@
-//! Results: a core kernel runs into a new Rust `Vec` (each element written once, no zero
+//! Results: a core kernel runs into a new [`Buffer`] (each element written once, no zero
 //! fill, allocation failure a `MemoryError`; the GIL released for large batches), which
-//! then becomes a [`Batch`] or is handed to NumPy without a copy (NumPy's base object is
-//! the `Vec`'s owner).
+//! then becomes a [`Batch`] or is handed to NumPy without a copy (NumPy's base object owns
+//! the memory); NumPy's dimension and size limits are checked before any work.
 
 use crate::errors::{core_error, count, internal, too_many_dims};
 use crate::storage::{Batch, Elem};
@@ -51,7 +51,7 @@ pub fn check_dims(shape: &[usize], tail: &[usize]) -> PyResult<()> {
 
 /// rust-numpy builds arrays of at most this many dimensions; beyond, a flat array is
 /// reshaped by NumPy itself (which allows 64).
-const RUST_NUMPY_MAX_DIMS: usize = 32;
+pub const RUST_NUMPY_MAX_DIMS: usize = 32;
 
 /// `arr` (flat, of any size) reshaped to `dims` by NumPy, for `dims.len()` beyond
 /// [`RUST_NUMPY_MAX_DIMS`].

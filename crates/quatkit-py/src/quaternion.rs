@@ -114,7 +114,7 @@ fn binop(py: Python<'_>, a: &Quats, other: &Bound<'_, PyAny>, op: Op, reflected:
     }
     let what = format!("{}: the real operand", op.context());
     dispatch!(a, q => match Reals::parse(other, &what)? {
-        Some(s) => Ok(Some(q_wrap(real_op(py, op, reflected, q, &s)?))),
+        Some(s) => Ok(Some(Quats::from(real_op(py, op, reflected, q, &s)?))),
         None => Ok(None),
     })
 }
@@ -128,9 +128,6 @@ fn or_not_implemented(py: Python<'_>, data: Option<Quats>) -> PyResult<Py<PyAny>
     }
 }
 
-fn q_wrap<T: Elem>(b: Batch<T>) -> Quats {
-    T::wrap(b)
-}
 
 /// A unary kernel over a batch, same shape out.
 fn unary<T: Elem>(
@@ -325,7 +322,7 @@ impl PyQuaternion {
         let data = dispatch!(&self.data, q => {
             let Some(e) = Reals::parse(t, "Quaternion **: the exponent")? else { return Ok(py.NotImplemented()) };
             let (shape, a, x) = pair(CTX, (q.items(), q.shape()), (e.values()?, e.shape()))?;
-            q_wrap(quats(py, CTX, &shape, |o| algebra::powf(&a, &x, o))?)
+            Quats::from(quats(py, CTX, &shape, |o| algebra::powf(&a, &x, o))?)
         });
         or_not_implemented(py, Some(data))
     }

@@ -159,13 +159,11 @@ fn wrap<T: Elem>(b: Batch<T>) -> PyRotation {
 fn from_vectors<T: Elem>(
     py: Python<'_>,
     a: &Floats<'_, T>,
-    ctx: &str,
     what: &str,
     kernel: impl Fn(&[[T; 3]], Dest<'_, [T; 4]>) -> Result<(), quatkit::Error> + Send + Sync,
 ) -> PyResult<PyRotation> {
     let shape = a.lead(&[3], what)?;
     let v = a.rows::<3>()?;
-    let _ = ctx;
     Ok(wrap(quats(py, what, &shape, |o| kernel(v, o))?))
 }
 
@@ -346,7 +344,7 @@ impl PyRotation {
     fn from_mrp(py: Python<'_>, mrp: &Bound<'_, PyAny>) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_mrp";
         let what = format!("{CTX}: mrp");
-        dispatch_floats!(any_floats(mrp, None, &what)?, a => from_vectors(py, &a, CTX, &what, |v, o| batch::from_mrp(v, o)))
+        dispatch_floats!(any_floats(mrp, None, &what)?, a => from_vectors(py, &a, &what, |v, o| batch::from_mrp(v, o)))
     }
 
     /// as_mrp() -> ndarray
@@ -366,7 +364,7 @@ impl PyRotation {
     fn from_gibbs(py: Python<'_>, gibbs: &Bound<'_, PyAny>) -> PyResult<Self> {
         const CTX: &str = "Rotation.from_gibbs";
         let what = format!("{CTX}: gibbs");
-        dispatch_floats!(any_floats(gibbs, None, &what)?, a => from_vectors(py, &a, CTX, &what, |v, o| batch::from_gibbs(v, o)))
+        dispatch_floats!(any_floats(gibbs, None, &what)?, a => from_vectors(py, &a, &what, |v, o| batch::from_gibbs(v, o)))
     }
 
     /// as_gibbs() -> ndarray

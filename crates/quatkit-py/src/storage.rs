@@ -176,6 +176,12 @@ pub enum Quats {
     F32(Batch<f32>),
 }
 
+impl<T: Elem> From<Batch<T>> for Quats {
+    fn from(b: Batch<T>) -> Quats {
+        T::wrap(b)
+    }
+}
+
 /// Runs `$body` with `$b` bound to the [`Batch`] inside a [`Quats`] (of either precision):
 /// generic code is written once and instantiated for f64 and f32.
 #[macro_export]
@@ -229,7 +235,7 @@ impl Quats {
 /// made read-only before Python sees them); `true` only where the array is the memory's
 /// sole user (a result handed to the caller).
 pub fn lend_to_numpy<'py, T: Element>(flat: &[T], dims: &[usize], owner: Bound<'py, PyAny>, writeable: bool) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
-    let wide = dims.len() > 32;
+    let wide = dims.len() > crate::output::RUST_NUMPY_MAX_DIMS;
     let view_dims = if wide { vec![flat.len()] } else { dims.to_vec() };
     let view = ArrayView::from_shape(IxDyn(&view_dims), flat).map_err(crate::errors::internal)?;
     // SAFETY: `owner` becomes the array's base object and owns the memory `view` points into

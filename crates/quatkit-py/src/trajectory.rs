@@ -478,7 +478,6 @@ fn omega_value<T: Elem>(r: &Bound<'_, PyAny>, t: f64) -> PyResult<[T; 3]> {
 #[pyfunction]
 #[pyo3(signature = (omega, times, initial = None, frame = "world".to_string(), *, max_step = None))]
 pub fn integrate_angular_velocity(
-    py: Python<'_>,
     omega: &Bound<'_, PyAny>,
     times: &Bound<'_, PyAny>,
     initial: Option<&Bound<'_, PyAny>>,
@@ -558,7 +557,6 @@ pub fn integrate_angular_velocity(
         None if crate::input::is_float32(times) => Precision::F32,
         None => Precision::F64,
     };
-    let _ = py;
     match precision {
         Precision::F64 => typed::<f64>(omega, times, init, frame, max_step),
         Precision::F32 => typed::<f32>(omega, times, init, frame, max_step),
