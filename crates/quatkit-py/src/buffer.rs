@@ -5,7 +5,13 @@
 //! as NumPy does for its arrays: a 2 MiB page costs one fault where 4 KiB pages cost 512
 //! (measured: 16 faults per 32 MB result instead of ~300, the same as NumPy). From 32 MiB
 //! (where malloc itself maps fresh memory) a result is an anonymous huge-page memory map
-//! whose zero pages the kernel writes in place. Both allocate fallibly: `MemoryError`.
+//! whose pages the kernel writes in place. Both allocate fallibly: `MemoryError`.
+//!
+//! A fresh map costs the operating system a zeroing pass over every page on first touch
+//! (`as_matrix` of 10⁶ rotations: 72 MB, more than half its time). So the map of the last
+//! large result dropped (up to [`SPARE_MAX_BYTES`]) is kept and serves the next result of a
+//! similar size — what malloc does for heap blocks below 32 MiB. Its old contents are
+//! overwritten: every kernel writes every element of its output.
 
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
@@ -42,12 +48,61 @@ fn advise_huge_pages<E>(_spare: &mut [std::mem::MaybeUninit<E>]) {}
 /// Transparent huge pages are 2 MiB: the data starts at that alignment inside the map.
 const HUGE_PAGE: usize = 2 << 20;
 
+/// The largest map kept for reuse after its result is dropped (at most one is kept).
+pub const SPARE_MAX_BYTES: usize = 256 << 20;
+
+/// The map of the last large result dropped, waiting for the next one.
+static SPARE_MAP: std::sync::Mutex<Option<MmapMut>> = std::sync::Mutex::new(None);
+
+/// An anonymous memory map of at least `len` bytes: the spare one if it fits (not more than
+/// twice too large), else a new one.
+fn map_of(len: usize) -> std::io::Result<MmapMut> {
+    if let Ok(mut spare) = SPARE_MAP.try_lock() {
+        if spare.as_ref().is_some_and(|m| m.len() >= len && m.len() / 2 <= len) {
+            if let Some(map) = spare.take() {
+                return Ok(map);
+            }
+        }
+    }
+    MmapMut::map_anon(len)
+}
+
+/// The memory map of a large result: given back as the spare map when dropped.
+pub struct ResultMap(Option<MmapMut>);
+
+impl std::ops::Deref for ResultMap {
+    type Target = MmapMut;
+    fn deref(&self) -> &MmapMut {
+        // `Some` from creation until `drop` takes it
+        self.0.as_ref().expect("a ResultMap holds its map until dropped")
+    }
+}
+
+impl std::ops::DerefMut for ResultMap {
+    fn deref_mut(&mut self) -> &mut MmapMut {
+        self.0.as_mut().expect("a ResultMap holds its map until dropped")
+    }
+}
+
+impl Drop for ResultMap {
+    fn drop(&mut self) {
+        if let Some(map) = self.0.take() {
+            if map.len() <= SPARE_MAX_BYTES {
+                if let Ok(mut spare) = SPARE_MAP.try_lock() {
+                    // the map it replaces (if any) is unmapped when dropped here
+                    *spare = Some(map);
+                }
+            }
+        }
+    }
+}
+
 /// The elements of a result: a `Vec`, or a memory map holding `len` of them.
 pub enum Buffer<E> {
     /// A small result.
     Heap(Vec<E>),
     /// A large result: `len` elements at the start of `map`.
-    Mapped { map: MmapMut, offset: usize, len: usize, element: PhantomData<E> },
+    Mapped { map: ResultMap, offset: usize, len: usize, element: PhantomData<E> },
 }
 
 impl<E: bytemuck::Pod> Buffer<E> {
@@ -95,7 +150,7 @@ impl<E: bytemuck::Pod> Buffer<E> {
             return Ok(Buffer::Heap(v));
         }
         // one huge page more than needed, so that the data can start on a huge-page boundary
-        let mut map = MmapMut::map_anon(bytes + HUGE_PAGE).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+        let mut map = ResultMap(Some(map_of(bytes + HUGE_PAGE).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?));
         let offset = map.as_ptr().align_offset(HUGE_PAGE).min(HUGE_PAGE);
         #[cfg(target_os = "linux")]
         {
@@ -118,7 +173,7 @@ impl<E> From<Vec<E>> for Buffer<E> {
 /// memory map alive (no buffer protocol, so NumPy cannot resize it).
 #[pyclass(module = "quatkit._core", frozen, name = "_MappedResult")]
 pub struct MappedResult {
-    _map: MmapMut,
+    _map: ResultMap,
 }
 
 impl<E: bytemuck::Pod> Buffer<E> {
@@ -177,13 +232,18 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         }
     }
 
-    fn write_blocks_from(self, parallel_from: usize, fill: impl Fn(usize, &mut [E]) + Sync + Send) -> Result<(), Error>
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [E]) + Sync + Send,
+    ) -> Result<(), Error>
     where
         E: Copy + Default,
     {
         match self {
-            Dest::Append(a) => a.write_blocks_from(parallel_from, fill),
-            Dest::Slice(s) => s.write_blocks_from(parallel_from, fill),
+            Dest::Append(a) => a.write_blocks_with_from(parallel_from, init, fill),
+            Dest::Slice(s) => s.write_blocks_with_from(parallel_from, init, fill),
         }
     }
 }

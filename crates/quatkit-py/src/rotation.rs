@@ -109,13 +109,15 @@ fn radian_rows<'a, T: Elem>(a: &'a Floats<'_, T>, degrees: bool, ctx: &str) -> P
 
 /// Normalises `[w, x, y, z]` (or `[x, y, z, w]`) quaternions into rotations.
 fn normalized<T: Elem>(py: Python<'_>, q: &[[T; 4]], shape: &[usize], scalar_first: bool, ctx: &str) -> PyResult<Batch<T>> {
-    check_finite(q.as_flattened(), 4, shape, ctx)?;
-    if scalar_first {
-        return quats(py, ctx, shape, |o| batch::normalize(q, o));
-    }
-    let mut re = vec_with_capacity(ctx, q.len())?;
-    re.extend(q.iter().map(|a| [a[3], a[0], a[1], a[2]]));
-    quats(py, ctx, shape, |o| batch::normalize(&re, o))
+    let result = if scalar_first {
+        quats(py, ctx, shape, |o| batch::normalize(q, o))
+    } else {
+        quats(py, ctx, shape, |o| batch::normalize_scalar_last(q, o))
+    };
+    // The kernel rejects non-finite input too; on failure, the first non-finite element (if
+    // any) is reported as `check_finite` words it, as if it had run first — without a
+    // separate pass over valid input.
+    result.map_err(|e| check_finite(q.as_flattened(), 4, shape, ctx).err().unwrap_or(e))
 }
 
 fn from_quat_impl(py: Python<'_>, quat: &Bound<'_, PyAny>, scalar_first: bool) -> PyResult<PyRotation> {

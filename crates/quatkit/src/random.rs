@@ -21,6 +21,7 @@ impl<T: Real> Rotation<T> {
     /// let r: Rotation<f64> = Rotation::random(&mut rng);
     /// assert!(r.norm_error().abs() < 1e-15);
     /// ```
+    #[inline(always)]
     pub fn random<R: Rng + ?Sized>(rng: &mut R) -> Self {
         loop {
             let q = Quaternion::new(

@@ -210,6 +210,36 @@ fn normalize_case<T: Real>() {
     }
 }
 
+/// `normalize_scalar_last` is `normalize` of the reordered input, bit for bit, at every level
+/// and length (lanes and remainders), extreme lanes and errors included.
+fn normalize_scalar_last_case<T: Real>() {
+    let big = T::max_value();
+    let specials = [[big; 4], [T::min_positive_value(); 4], [T::zero(), T::zero(), T::zero(), T::lit(3.0)]];
+    let last = |q: &[[T; 4]]| q.iter().map(|&[w, x, y, z]| [x, y, z, w]).collect::<Vec<_>>();
+    for n in LENGTHS {
+        let q = raw_quats::<T>(n, &specials);
+        let xyzw = last(&q);
+        for (l, (got, want)) in all_levels(|| {
+            let got = both_outputs(n, |o| batch::normalize_scalar_last(&xyzw, o), |o| batch::normalize_scalar_last(&xyzw, o)).unwrap();
+            (got, both_outputs(n, |o| batch::normalize(&q, o), |o| batch::normalize(&q, o)).unwrap())
+        }) {
+            assert_eq!(got, want, "{l:?} n={n}");
+        }
+    }
+    let mut q = raw_quats::<T>(40_000, &[]);
+    q[123] = [T::nan(), T::one(), T::zero(), T::zero()];
+    let xyzw = last(&q);
+    for (l, got) in all_levels(|| both_outputs(q.len(), |o| batch::normalize_scalar_last(&xyzw, o), |o| batch::normalize_scalar_last(&xyzw, o))) {
+        assert_eq!(got.unwrap_err().index(), Some(123), "{l:?}");
+    }
+}
+
+#[test]
+fn normalize_scalar_last_is_normalize_of_the_reordered_input() {
+    normalize_scalar_last_case::<f64>();
+    normalize_scalar_last_case::<f32>();
+}
+
 #[test]
 fn normalize_agrees_and_falls_back_for_extreme_lanes() {
     normalize_case::<f64>();

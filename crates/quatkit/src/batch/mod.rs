@@ -111,6 +111,23 @@ pub fn normalize<T: Real>(q: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), 
     run1(lanes::Normalize, ("q", q), out)
 }
 
+/// `out[i] = q[i]/‖q[i]‖` as [`normalize`], for quaternions given scalar last (`[x, y, z, w]`,
+/// scipy's order) and written scalar first (`[w, x, y, z]`): the reordering costs nothing.
+///
+/// ```
+/// let mut out = [[0.0; 4]];
+/// quatkit::batch::normalize_scalar_last(&[[0.0, 0.0, 2.0, 2.0]], &mut out)?; // x, y, z, w
+/// let h = 0.5f64.sqrt();
+/// assert!(out[0].iter().zip([h, 0.0, 0.0, h]).all(|(a, b)| (a - b).abs() < 1e-15)); // w, x, y, z
+/// # Ok::<(), quatkit::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`normalize`].
+pub fn normalize_scalar_last<T: Real>(q: &[[T; 4]], out: impl Output<[T; 4]>) -> Result<(), Error> {
+    run1(lanes::NormalizeScalarLast, ("q", q), out)
+}
+
 /// `out[i]` = the canonical form of `q[i]` (`w ≥ 0`, see [`Rotation::canonical`]).
 ///
 /// # Errors
@@ -243,7 +260,7 @@ pub fn random<T: Real>(out: impl Output<[T; 4]>, seed: u64) -> Result<(), Error>
 /// Fills `out` with `draw`s, element `i` being draw `i mod 4096` of stream `i / 4096` of a
 /// PCG-64 generator seeded by `(seed, stream)` (see [`random`]); `draw` must consume the same
 /// amount of the generator's output whatever it draws, so that replays land on the same draw.
-pub(crate) fn random_streams<O: Send>(
+pub(crate) fn random_streams<O: Send + Copy + Default>(
     out: impl Output<O>,
     seed: u64,
     draw: impl Fn(&mut rand_pcg::Pcg64Mcg) -> O + Sync + Send,
@@ -251,18 +268,28 @@ pub(crate) fn random_streams<O: Send>(
     const STREAM: usize = 4096;
     type Pcg = rand_pcg::Pcg64Mcg;
     let stream = |s: usize| Pcg::seed_from_u64(seed ^ (s as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-    // state: the generator and the index of the element it draws next
-    out.write_each_with(
-        || (stream(0), 0usize),
-        |(rng, next), i| {
-            if i != *next || i % STREAM == 0 {
-                *rng = stream(i / STREAM);
-                for _ in 0..i % STREAM {
-                    draw(rng);
+    // state: the generator and the index of the element it draws next (none yet: usize::MAX)
+    out.write_blocks_with_from(
+        output::PARALLEL_THRESHOLD,
+        || (stream(0), usize::MAX),
+        |(rng, next), start, block| {
+            // the block in pieces that each lie inside one stream
+            let mut done = 0;
+            while done < block.len() {
+                let i = start + done;
+                let len = (STREAM - i % STREAM).min(block.len() - done);
+                if i != *next || i % STREAM == 0 {
+                    *rng = stream(i / STREAM);
+                    (0..i % STREAM).for_each(|_| {
+                        draw(rng);
+                    });
                 }
+                let mut local = rng.clone(); // in registers for the loop
+                block[done..done + len].iter_mut().for_each(|o| *o = draw(&mut local));
+                *rng = local;
+                done += len;
+                *next = start + done;
             }
-            *next = i + 1;
-            draw(rng)
         },
     )
 }

@@ -54,7 +54,7 @@ impl<O: Copy + Default> Block<O> {
 
     /// Element `i` of `n`, filling the block that starts at `i` first if it is not held.
     #[inline(always)]
-    fn get(&mut self, i: usize, n: usize, fill: &impl Fn(usize, &mut [O])) -> O {
+    fn get(&mut self, i: usize, n: usize, fill: impl FnOnce(usize, &mut [O])) -> O {
         if i.wrapping_sub(self.start) >= self.len {
             let len = BLOCK.min(n - i);
             fill(i, &mut self.buf[..len]);
@@ -107,9 +107,7 @@ pub trait Output<O: Send> {
     /// Writes every element by blocks: `fill(start, block)` writes elements
     /// `start .. start + block.len()` (any length; blocks in increasing order within a run of
     /// work), on rayon's threads from `parallel_from` elements on. Buffers are filled in
-    /// place; an [`Append`] fills a small stack block and copies it onto the `Vec`. The
-    /// default (for other outputs) keeps one block of [`BLOCK`] elements per run of work and
-    /// hands its elements to [`write_each_with_from`](Self::write_each_with_from).
+    /// place; an [`Append`] fills a small stack block and copies it onto the `Vec`.
     ///
     /// # Errors
     /// As [`write_each_with`](Self::write_each_with).
@@ -118,8 +116,29 @@ pub trait Output<O: Send> {
         Self: Sized,
         O: Copy + Default,
     {
+        self.write_blocks_with_from(parallel_from, || (), |_, start, block| fill(start, block))
+    }
+
+    /// As [`write_blocks_from`](Self::write_blocks_from), with a state per run of work:
+    /// `fill(&mut state, start, block)`, `state = init()` at the start of each run (a random
+    /// generator that carries on from block to block, say). The default (for other outputs)
+    /// keeps one block of [`BLOCK`] elements per run of work and hands its elements to
+    /// [`write_each_with_from`](Self::write_each_with_from).
+    ///
+    /// # Errors
+    /// As [`write_each_with`](Self::write_each_with).
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+    ) -> Result<(), Error>
+    where
+        Self: Sized,
+        O: Copy + Default,
+    {
         let n = self.len();
-        self.write_each_with_from(parallel_from, Block::new, |block, i| block.get(i, n, &fill))
+        self.write_each_with_from(parallel_from, || (init(), Block::new()), |(state, block), i| block.get(i, n, |start, part| fill(state, start, part)))
     }
 
     /// Writes `f(i)` to element `i` for every `i < len()` (see [`write_each_with`](Self::write_each_with)).
@@ -157,15 +176,20 @@ impl<O: Send> Output<O> for &mut [O] {
         Ok(())
     }
 
-    fn write_blocks_from(self, parallel_from: usize, fill: impl Fn(usize, &mut [O]) + Sync + Send) -> Result<(), Error>
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+    ) -> Result<(), Error>
     where
         O: Copy + Default,
     {
         let chunk = run_length(parallel_from);
         if self.len() < parallel_from {
-            fill(0, self);
+            fill(&mut init(), 0, self);
         } else {
-            self.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| fill(c * chunk, part));
+            self.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| fill(&mut init(), c * chunk, part));
         }
         Ok(())
     }
@@ -184,11 +208,16 @@ impl<O: Send, const N: usize> Output<O> for &mut [O; N] {
         self.as_mut_slice().write_each_with_from(parallel_from, init, f)
     }
 
-    fn write_blocks_from(self, parallel_from: usize, fill: impl Fn(usize, &mut [O]) + Sync + Send) -> Result<(), Error>
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+    ) -> Result<(), Error>
     where
         O: Copy + Default,
     {
-        self.as_mut_slice().write_blocks_from(parallel_from, fill)
+        self.as_mut_slice().write_blocks_with_from(parallel_from, init, fill)
     }
 }
 
@@ -205,11 +234,16 @@ impl<O: Send> Output<O> for &mut Vec<O> {
         self.as_mut_slice().write_each_with_from(parallel_from, init, f)
     }
 
-    fn write_blocks_from(self, parallel_from: usize, fill: impl Fn(usize, &mut [O]) + Sync + Send) -> Result<(), Error>
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+    ) -> Result<(), Error>
     where
         O: Copy + Default,
     {
-        self.as_mut_slice().write_blocks_from(parallel_from, fill)
+        self.as_mut_slice().write_blocks_with_from(parallel_from, init, fill)
     }
 }
 
@@ -253,22 +287,30 @@ impl<O: Send> Output<O> for Append<'_, O> {
         Ok(())
     }
 
-    fn write_blocks_from(self, parallel_from: usize, fill: impl Fn(usize, &mut [O]) + Sync + Send) -> Result<(), Error>
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+    ) -> Result<(), Error>
     where
         O: Copy + Default,
     {
         let n = self.len;
         if n >= parallel_from {
             let (vec, len) = (self.vec, self.len);
-            return Append { vec, len }.write_each_with_from(parallel_from, Block::new, |block, i| block.get(i, n, &fill));
+            return Append { vec, len }.write_each_with_from(parallel_from, || (init(), Block::new()), |(state, block), i| {
+                block.get(i, n, |start, part| fill(state, start, part))
+            });
         }
         self.vec
             .try_reserve_exact(n)
             .map_err(|_| Error::OutOfMemory { bytes: n.saturating_mul(std::mem::size_of::<O>()) })?;
         let mut buf = [O::default(); BLOCK];
+        let mut state = init();
         for start in (0..n).step_by(BLOCK) {
             let part = &mut buf[..BLOCK.min(n - start)];
-            fill(start, part);
+            fill(&mut state, start, part);
             self.vec.extend_from_slice(part);
         }
         Ok(())

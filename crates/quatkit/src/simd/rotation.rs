@@ -114,6 +114,22 @@ impl<T: Real> Kernel1<T> for Normalize {
     }
 }
 
+/// `batch::normalize_scalar_last`: [`Normalize`] of `[w, x, y, z]` read from `[x, y, z, w]`
+/// (the reordering is free in registers: no reordered copy of the input).
+pub(crate) struct NormalizeScalarLast;
+impl<T: Real> Kernel1<T> for NormalizeScalarLast {
+    type A = [T; 4];
+    type O = [T; 4];
+    #[inline(always)]
+    fn lanes<S: Simd>(&self, s: S, [x, y, z, w]: Q<S, T>) -> (Q<S, T>, M<S, T>) {
+        <Normalize as Kernel1<T>>::lanes(&Normalize, s, [w, x, y, z])
+    }
+    #[inline(always)]
+    fn scalar(&self, [x, y, z, w]: [T; 4]) -> Result<[T; 4], Error> {
+        <Normalize as Kernel1<T>>::scalar(&Normalize, [w, x, y, z])
+    }
+}
+
 /// `batch::renormalize`: `q/‖q‖` without checks ([`Rotation::renormalize`]).
 pub(crate) struct Renormalize;
 impl<T: Real> Kernel1<T> for Renormalize {
