@@ -383,6 +383,32 @@ impl PyDualQuaternion {
         product(py, &self.data, other, true)
     }
 
+    /// approx_equal(other, atol=1e-8, rtol=0.0) -> bool or ndarray
+    ///
+    /// ``True`` where the two are the same rigid motion to within the tolerances: every
+    /// component of ``[q_r, q_d]`` within ``atol + rtol |b|`` of ``other``'s ``b`` (NumPy's
+    /// ``isclose`` rule), or every one within that of ``−b`` — ``q̂`` and ``−q̂`` (both parts
+    /// negated) are one motion, as ``q`` and ``−q`` are one rotation (``Rotation.approx_equal``,
+    /// ``RigidTransform.approx_equal``). Negating one part alone is a different motion. NaN is
+    /// never equal. Broadcast. For tolerances as an angle and a distance, compare
+    /// ``to_rigid_transform()`` with ``RigidTransform.approx_equal``.
+    #[pyo3(signature = (other, atol = 1e-8, rtol = 0.0))]
+    fn approx_equal<'py>(&self, py: Python<'py>, other: &Bound<'py, PyAny>, atol: f64, rtol: f64) -> PyResult<Bound<'py, PyAny>> {
+        const CTX: &str = "DualQuaternion.approx_equal";
+        let o = dual_data(other, "DualQuaternion.approx_equal: other")?;
+        for (name, v) in [("atol", atol), ("rtol", rtol)] {
+            if !v.is_finite() || v < 0.0 {
+                return Err(PyValueError::new_err(format!("{CTX}: {name} must be a finite non-negative number, got {}", crate::errors::num(v))));
+            }
+        }
+        fn typed<'py, T: Elem>(py: Python<'py>, x: &Batch<T, 8>, y: &Batch<T, 8>, atol: f64, rtol: f64) -> PyResult<Bound<'py, PyAny>> {
+            let (shape, a, b) = pair(CTX, (x.items(), x.shape()), (y.items(), y.shape()))?;
+            let (atol, rtol) = (T::lit(atol), T::lit(rtol));
+            bools(py, CTX, &shape, |o| map2(("a", &a), ("other", &b), o, |p, q| dq(p).approx_eq(dq(q), atol, rtol)))
+        }
+        both_precisions!(CTX, "dual quaternions", &self.data, o, |x, y| typed(py, x, y, atol, rtol))
+    }
+
     /// Exact componentwise equality (broadcast; ``q̂`` and ``−q̂`` differ here, as for ``Quaternion``).
     fn __eq__<'py>(&self, py: Python<'py>, other: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         self.equal(py, other, true)

@@ -6,8 +6,8 @@
 mod interop_common;
 
 use core::mem::{align_of, size_of};
-use interop_common::rotations;
-use quatkit::{Quaternion, Rotation};
+use interop_common::{rotations, transforms};
+use quatkit::{DualQuaternion, Quaternion, RigidTransform, Rotation};
 
 #[test]
 fn layouts_are_four_scalars() {
@@ -16,6 +16,44 @@ fn layouts_are_four_scalars() {
     assert_eq!((size_of::<Rotation<f64>>(), align_of::<Rotation<f64>>()), (32, 8));
     assert_eq!((size_of::<Rotation<f32>>(), align_of::<Rotation<f32>>()), (16, 4));
     assert_eq!(size_of::<[Rotation<f64>; 3]>(), 3 * 32);
+    assert_eq!((size_of::<RigidTransform<f64>>(), align_of::<RigidTransform<f64>>()), (56, 8));
+    assert_eq!((size_of::<RigidTransform<f32>>(), align_of::<RigidTransform<f32>>()), (28, 4));
+    assert_eq!((size_of::<DualQuaternion<f64>>(), align_of::<DualQuaternion<f64>>()), (64, 8));
+    assert_eq!((size_of::<DualQuaternion<f32>>(), align_of::<DualQuaternion<f32>>()), (32, 4));
+}
+
+#[test]
+fn transforms_cast_one_way() {
+    let ts = transforms::<f64>();
+    let records: &[[f64; 7]] = bytemuck::cast_slice(&ts);
+    let flat: &[f64] = bytemuck::cast_slice(&ts);
+    assert_eq!((records.len(), flat.len()), (ts.len(), 7 * ts.len()));
+    for (i, t) in ts.iter().enumerate() {
+        assert_eq!(records[i], t.to_array()); // [w, x, y, z, t_x, t_y, t_z]
+        assert_eq!(flat[7 * i + 4..7 * i + 7], t.translation());
+    }
+    let back: Vec<RigidTransform<f64>> = records.iter().map(|&a| RigidTransform::from_array(a).unwrap()).collect();
+    assert_eq!(back, ts);
+    let t32 = transforms::<f32>();
+    assert_eq!(bytemuck::cast_slice::<RigidTransform<f32>, [f32; 7]>(&t32)[2], t32[2].to_array());
+}
+
+#[test]
+fn dual_quaternions_cast_both_ways() {
+    let ts = transforms::<f64>();
+    let dqs: Vec<DualQuaternion<f64>> = ts.iter().map(|t| t.as_dual_quat()).collect();
+    let records: &[[f64; 8]] = bytemuck::cast_slice(&dqs);
+    for (r, d) in records.iter().zip(&dqs) {
+        assert_eq!(*r, d.to_array()); // [q_r, q_d], each scalar first
+    }
+    let mut flat: Vec<f64> = records.concat();
+    let back: &mut [DualQuaternion<f64>] = bytemuck::cast_slice_mut(&mut flat);
+    assert_eq!(back, &dqs[..]);
+    back[0] = back[1] * back[2];
+    assert_eq!(flat[..8], (dqs[1] * dqs[2]).to_array());
+    let zero: DualQuaternion<f32> = bytemuck::Zeroable::zeroed();
+    assert_eq!(zero, DualQuaternion::zero());
+    assert!(bytemuck::try_cast_slice::<f64, DualQuaternion<f64>>(&[0.0; 12]).is_err());
 }
 
 #[test]

@@ -5,9 +5,9 @@
 
 mod interop_common;
 
-use glam::{DMat3, DQuat, DVec3, Mat3, Quat, Vec3};
-use interop_common::{rotations, vec_error, vectors};
-use quatkit::{Error, Quaternion, Rotation};
+use glam::{Affine3A, DAffine3, DMat3, DQuat, DVec3, Mat3, Quat, Vec3, Vec3A};
+use interop_common::{rotations, transforms, vec_error, vectors};
+use quatkit::{Error, Quaternion, RigidTransform, Rotation};
 
 /// One scalar type's checks: `$t`, glam's quaternion, matrix and vector types.
 macro_rules! glam_checks {
@@ -75,4 +75,70 @@ fn into_a_rotation_is_checked() {
     assert!(matches!(Rotation::try_from(Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0)), Err(Error::NonFinite { .. })));
     assert!(matches!(Rotation::try_from(DMat3::from_diagonal(DVec3::new(1.0, -1.0, 1.0))), Err(Error::NotARotation { .. })));
     assert!(matches!(Rotation::try_from(Mat3::from_diagonal(Vec3::splat(2.0))), Err(Error::NotARotation { .. })));
+}
+
+/// Rigid transforms ⇄ `DAffine3`/`Affine3A`: the same matrix and translation, every point
+/// moved alike, composition in the same order, and the way back exact.
+macro_rules! glam_affine_checks {
+    ($name:ident, $t:ty, $affine:ident, $vec:ident, $tol:expr) => {
+        #[test]
+        fn $name() {
+            let ts = transforms::<$t>();
+            let mut worst = 0.0f64;
+            for (i, &t) in ts.iter().enumerate() {
+                let a = $affine::from(t);
+                let m = t.as_matrix();
+                for row in 0..3 {
+                    assert_eq!(a.matrix3.row(row).to_array(), [m[row][0], m[row][1], m[row][2]]);
+                }
+                assert_eq!(a.translation.to_array(), t.translation());
+                // back: the rotation from the matrix (within rounding), the translation exactly
+                let back = RigidTransform::try_from(a).unwrap();
+                assert_eq!(back.translation(), t.translation());
+                assert!(back.rotation().angle_to(t.rotation()) <= 8.0 * <$t>::EPSILON, "{i}");
+                for p in vectors::<$t>() {
+                    worst = worst.max(vec_error(a.transform_point3(p.into()).to_array(), t.apply(p)));
+                    worst = worst.max(vec_error(a.transform_vector3(p.into()).to_array(), t.rotation().apply(p)));
+                }
+                // composition: "s first, then t" is t * s in both
+                let s = ts[(i + 3) % ts.len()];
+                let (ours, theirs) = ($affine::from(t * s), a * $affine::from(s));
+                let p = $vec::new(0.3, -2.0, 1.25);
+                let scale = 1.0f64.max(t.translation().iter().chain(&s.translation()).fold(0.0f64, |m, x| m.max(x.abs() as f64)));
+                worst = worst.max(((ours.transform_point3(p.into()) - theirs.transform_point3(p.into())).abs().max_element() as f64) / scale);
+            }
+            println!("[accuracy] glam {}: transforms, largest difference {:.2} eps", stringify!($affine), worst / <$t>::EPSILON as f64);
+            assert!(worst <= $tol * <$t>::EPSILON as f64, "{worst:e}");
+        }
+    };
+}
+
+glam_affine_checks!(f64_transforms_agree_with_daffine3, f64, DAffine3, DVec3, 16.0);
+glam_affine_checks!(f32_transforms_agree_with_affine3a, f32, Affine3A, Vec3, 16.0);
+
+#[test]
+fn glam_affine_constructors_give_the_same_transforms() {
+    let q = DQuat::from_rotation_y(0.7);
+    let theirs = DAffine3::from_rotation_translation(q, DVec3::new(1.0, 2.0, 3.0));
+    let ours = RigidTransform::from_components([1.0, 2.0, 3.0], Rotation::from_axis_angle([0.0, 1.0, 0.0], 0.7).unwrap()).unwrap();
+    assert!(RigidTransform::try_from(theirs).unwrap().approx_eq(ours, 2.0 * f64::EPSILON, 0.0));
+    assert_eq!(RigidTransform::try_from(DAffine3::IDENTITY).unwrap(), RigidTransform::identity());
+}
+
+#[test]
+fn a_non_rigid_affine_is_refused() {
+    // scaled, sheared, mirrored: not rigid motions, so not RigidTransforms
+    let scaled = DAffine3::from_scale(DVec3::new(1.0, 1.0, 1.01));
+    let sheared = DAffine3::from_mat3(DMat3::from_cols(DVec3::X, DVec3::new(0.1, 1.0, 0.0), DVec3::Z));
+    let mirrored = DAffine3::from_scale(DVec3::new(1.0, -1.0, 1.0));
+    for a in [scaled, sheared, mirrored] {
+        assert!(matches!(RigidTransform::try_from(a), Err(Error::NotARotation { .. })), "{a:?}");
+    }
+    assert!(matches!(RigidTransform::try_from(Affine3A::from_scale(Vec3::splat(2.0))), Err(Error::NotARotation { .. })));
+    let mut nan = DAffine3::IDENTITY;
+    nan.translation.y = f64::NAN;
+    assert!(matches!(RigidTransform::try_from(nan), Err(Error::NonFinite { .. })));
+    let mut inf = Affine3A::IDENTITY;
+    inf.translation = Vec3A::new(0.0, 0.0, f32::INFINITY);
+    assert!(matches!(RigidTransform::try_from(inf), Err(Error::NonFinite { .. })));
 }

@@ -5,11 +5,11 @@
 
 mod interop_common;
 
-use interop_common::rotations;
+use interop_common::{rotations, transforms};
 use quatkit::convert::davenport::DavenportAxes;
 use quatkit::convert::euler::{Euler, EulerSequence};
 use quatkit::trajectory::{Boundary, Frame, Interpolator, Motion, Order, RotationSpline, Slerp, Squad};
-use quatkit::{Error, Quaternion, Real, Rotation};
+use quatkit::{DualQuaternion, Error, Quaternion, Real, RigidTransform, Rotation};
 use serde::de::value::{Error as ValueError, SeqDeserializer};
 use serde::Deserialize;
 use serde_json::json;
@@ -289,4 +289,48 @@ fn errors_serialise_with_their_fields() {
     let not_rot = Rotation::<f64>::from_matrix([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]).unwrap_err();
     let v = serde_json::to_value(&not_rot).unwrap();
     assert_eq!(v["NotARotation"]["det"], json!(-1.0));
+}
+
+#[test]
+fn rigid_transforms_and_dual_quaternions_round_trip_exactly() {
+    fn run<T: RealBits + serde::Serialize + serde::de::DeserializeOwned>() {
+        for t in transforms::<T>() {
+            assert_eq!(round_trip(&t).to_array().map(Bits::to_bits_u64), t.to_array().map(Bits::to_bits_u64), "{t:?}");
+            let d = t.as_dual_quat() * T::lit(3.5); // any eight numbers
+            assert_eq!(round_trip(&d).to_array().map(Bits::to_bits_u64), d.to_array().map(Bits::to_bits_u64));
+        }
+    }
+    run::<f64>();
+    run::<f32>();
+}
+
+#[test]
+fn the_rigid_wire_formats() {
+    let r = Rotation::from_quaternion(Quaternion::new(0.0, 0.0, 0.0, 1.0)).unwrap();
+    let t = RigidTransform::from_components([1.0, 2.0, 3.0], r).unwrap();
+    let wire = json!({"rotation": {"w": 0.0, "x": 0.0, "y": 0.0, "z": 1.0}, "translation": [1.0, 2.0, 3.0]});
+    assert_eq!(serde_json::to_value(t).unwrap(), wire);
+    let d = DualQuaternion::new(Quaternion::new(1.0, 2.0, 3.0, 4.0), Quaternion::new(5.0, 6.0, 7.0, 8.0));
+    let dwire = json!({"real": {"w": 1.0, "x": 2.0, "y": 3.0, "z": 4.0}, "dual": {"w": 5.0, "x": 6.0, "y": 7.0, "z": 8.0}});
+    assert_eq!(serde_json::to_value(d).unwrap(), dwire);
+    assert_eq!(serde_json::from_value::<DualQuaternion<f64>>(dwire).unwrap(), d);
+    // a quaternion as a sequence is read as [w, x, y, z], in either type
+    let seq = serde_json::from_value::<RigidTransform<f64>>(json!({"rotation": [0, 0, 0, 1], "translation": [1, 2, 3]})).unwrap();
+    assert_eq!(seq, t);
+    let extra = serde_json::from_value::<RigidTransform<f64>>(json!({"rotation": [1, 0, 0, 0], "translation": [0, 0, 0], "scale": 1}));
+    assert!(extra.unwrap_err().to_string().contains("unknown field `scale`"));
+}
+
+#[test]
+fn a_deserialised_transform_is_checked() {
+    // the rotation is normalised (unit to 2 ulp) or refused, as a Rotation's
+    let t: RigidTransform<f64> = serde_json::from_value(json!({"rotation": [0, 0, 3, 4], "translation": [1, 0, 0]})).unwrap();
+    assert_eq!(t.to_array(), [0.0, 0.0, 0.6, 0.8, 1.0, 0.0, 0.0]);
+    let zero = serde_json::from_value::<RigidTransform<f64>>(json!({"rotation": [0, 0, 0, 0], "translation": [1, 0, 0]}));
+    assert!(zero.unwrap_err().to_string().contains("the quaternion is zero"));
+    // a non-finite translation (which JSON cannot write, so through serde's own deserialisers)
+    use serde::de::value::MapDeserializer;
+    let entries = vec![("rotation", vec![1.0, 0.0, 0.0, 0.0]), ("translation", vec![0.0, f64::NAN, 0.0])];
+    let e = RigidTransform::<f64>::deserialize(MapDeserializer::<_, ValueError>::new(entries.into_iter())).unwrap_err();
+    assert!(e.to_string().contains("non-finite"), "{e}");
 }

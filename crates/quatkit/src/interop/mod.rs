@@ -2,12 +2,12 @@
 //!
 //! | feature (module) | what it adds |
 //! |---|---|
-//! | [`serde`] | `Serialize`/`Deserialize` for [`Quaternion`](crate::Quaternion), [`Rotation`](crate::Rotation) (validated: never a non-unit rotation), Euler angles and sequences, Davenport axes, the trajectory types ([`Slerp`](crate::trajectory::Slerp), [`Squad`](crate::trajectory::Squad), [`RotationSpline`](crate::trajectory::RotationSpline), [`Boundary`](crate::trajectory::Boundary), [`Motion`](crate::trajectory::Motion), [`Frame`](crate::trajectory::Frame), [`Order`](crate::trajectory::Order)); `Serialize` for [`Error`](crate::Error) |
+//! | [`serde`] | `Serialize`/`Deserialize` for [`Quaternion`](crate::Quaternion), [`Rotation`](crate::Rotation) (validated: never a non-unit rotation), Euler angles and sequences, Davenport axes, [`RigidTransform`](crate::RigidTransform) (its rotation validated) and [`DualQuaternion`](crate::DualQuaternion), the trajectory types ([`Slerp`](crate::trajectory::Slerp), [`Squad`](crate::trajectory::Squad), [`RotationSpline`](crate::trajectory::RotationSpline), [`Boundary`](crate::trajectory::Boundary), [`Motion`](crate::trajectory::Motion), [`Frame`](crate::trajectory::Frame), [`Order`](crate::trajectory::Order)); `Serialize` for [`Error`](crate::Error) |
 //! | [`mint`] | `From`/`Into` `mint::Quaternion`, `TryFrom` and `From` for `mint::ColumnMatrix3`/`RowMatrix3`, `Rotation * mint::Vector3` |
-//! | [`bytemuck`] | `Pod`/`Zeroable` for `Quaternion<T>` (`#[repr(C)]`); `NoUninit` only for `Rotation<T>` (`#[repr(transparent)]`), which casts one way |
-//! | [`approx`] | `AbsDiffEq`/`RelativeEq`/`UlpsEq` for `Quaternion` (componentwise) and `Rotation` (`q ≡ −q`) |
-//! | [`glam`] | `DQuat`/`Quat` and `DMat3`/`Mat3` conversions |
-//! | [`nalgebra`] | `Quaternion`, `UnitQuaternion`, `Rotation3` and `Matrix3` conversions |
+//! | [`bytemuck`] | `Pod`/`Zeroable` for `Quaternion<T>` and `DualQuaternion<T>` (`#[repr(C)]`, no invariant); `NoUninit` only for `Rotation<T>` (`#[repr(transparent)]`) and `RigidTransform<T>` (`#[repr(C)]`, a unit rotation inside), which cast one way |
+//! | [`approx`] | `AbsDiffEq`/`RelativeEq`/`UlpsEq` for `Quaternion` (componentwise), `Rotation` (`q ≡ −q`), `RigidTransform` (rotation up to sign, translation componentwise) and `DualQuaternion` (as motions: `q̂ ≡ −q̂`) |
+//! | [`glam`] | `DQuat`/`Quat`, `DMat3`/`Mat3` and, for rigid transforms, `DAffine3`/`Affine3A` conversions |
+//! | [`nalgebra`] | `Quaternion`, `UnitQuaternion`, `Rotation3` and `Matrix3` conversions; `Isometry3` and `Matrix4` for rigid transforms |
 //!
 //! ## One rule for every conversion
 //! * **Out of quatkit** (`Rotation` or `Quaternion` → another crate's type) is `From`: it
@@ -21,14 +21,17 @@
 //!   guarantee that quatkit could rely on (glam's `DQuat` is any four numbers; nalgebra's
 //!   `Unit::new_unchecked` takes whatever it is given), so a `Rotation` never comes out of a
 //!   conversion non-unit.
+//! * **Into a `RigidTransform`** is `TryFrom` too: the rotation part as above, the
+//!   translation checked finite ([`RigidTransform::from_components`](crate::RigidTransform::from_components)).
+//!   An affine map or homogeneous matrix that scales, shears, mirrors or projects is an
+//!   error ([`Error::NotARotation`](crate::Error::NotARotation), or
+//!   [`Error::InvalidArgument`](crate::Error::InvalidArgument) for a last row other than
+//!   `[0, 0, 0, 1]`), never a rigid transform. Out of a `RigidTransform` is `From`.
 //!
 //! **Scalar order.** quatkit stores `[w, x, y, z]` (scalar first); glam and nalgebra store
 //! `[x, y, z, w]` (scalar last), mint names the fields (`s`, `v`). The conversions map the
 //! components by name, never by position: a `Rotation` and its converted form rotate every
 //! vector the same way and have the same matrix (tested in `tests/interop_*.rs`).
-//!
-//! Rigid transforms (nalgebra's `Isometry3`, glam's `DAffine3`) are not converted here yet:
-//! quatkit has no rigid-transform type to convert them to.
 
 #[cfg(feature = "approx")]
 pub mod approx;

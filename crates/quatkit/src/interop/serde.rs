@@ -13,6 +13,8 @@
 //! | [`Motion<T>`] | `{rotation, angular_velocity, angular_acceleration}` | the rotation checked as above |
 //! | [`Slerp<T>`], [`Squad<T>`] | the keyframes, `{times, rotations}` | [`Slerp::new`], [`Squad::new`] (every check): the same interpolator, bit for bit |
 //! | [`RotationSpline<T>`] | `{times, rotations, start, end}` (and `extrapolate: true` if on), both ends as [`Boundary::AngularVelocity`] of the knot rates `ω₀`, `ωₙ` | [`RotationSpline::new`]: the knot equations are solved again, so the curve is the same to rounding (not bit for bit) and a natural spline comes back as the clamped spline with its own end rates (the same curve) |
+//! | [`RigidTransform<T>`] | `{rotation, translation}`: the rotation as above, `translation` `[t_x, t_y, t_z]` | the rotation as above, then [`RigidTransform::from_components`]: NaN/∞ is an error |
+//! | [`DualQuaternion<T>`] | `{real, dual}`, each a quaternion as above | as it is (plain algebra, any eight numbers) |
 //! | [`Error`] | `Serialize` only, externally tagged: `{"TooFew": {"what": …, "needed": 2, …}}` | not offered: its `what` fields are `&'static str` names of quatkit's functions, which deserialising could only produce by leaking memory; `to_string()` is the message |
 //!
 //! Interpolators store what their constructors derive from the keys (rates, control points,
@@ -36,6 +38,12 @@
 //! // Quaternions are plain algebra: any four numbers.
 //! let q: Quaternion<f64> = serde_json::from_str("[0, 0, 0, 0]").unwrap();
 //! assert_eq!(q, Quaternion::zero());
+//!
+//! // A rigid transform: its rotation (checked as above) and its translation.
+//! let t = quatkit::RigidTransform::from_components([1.0, 2.0, 3.0], r)?;
+//! let json = serde_json::to_string(&t).unwrap();
+//! assert!(json.starts_with(r#"{"rotation":{"w":"#) && json.ends_with(r#""translation":[1.0,2.0,3.0]}"#), "{json}");
+//! assert_eq!(serde_json::from_str::<quatkit::RigidTransform<f64>>(&json).unwrap(), t);
 //! # Ok::<(), quatkit::Error>(())
 //! ```
 
@@ -44,7 +52,7 @@ use crate::convert::euler::{Euler, EulerSequence};
 use crate::error::Error;
 use crate::real::Real;
 use crate::trajectory::{Boundary, Frame, Interpolator, Motion, Order, RotationSpline, Slerp, Squad};
-use crate::{Quaternion, Rotation};
+use crate::{DualQuaternion, Quaternion, RigidTransform, Rotation};
 use ::serde::de::Error as _;
 use ::serde::ser::Error as _;
 use ::serde::{Deserialize, Deserializer, Serialize, Serializer};
@@ -90,6 +98,40 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Rotation<T> {
         Rotation::from_quaternion(Quaternion::deserialize(d)?).map_err(D::Error::custom)
     }
 }
+
+/// A rigid transform on the wire: its rotation (read through `Rotation`'s `Deserialize`:
+/// normalised, zero or NaN/∞ refused) and its translation.
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "RigidTransform", deny_unknown_fields)]
+#[serde(bound(serialize = "T: Real + Serialize", deserialize = "T: Real + Deserialize<'de>"))]
+struct RigidTransformWire<T> {
+    rotation: Rotation<T>,
+    translation: [T; 3],
+}
+
+impl<T: Real + Serialize> Serialize for RigidTransform<T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        RigidTransformWire { rotation: self.rotation(), translation: self.translation() }.serialize(s)
+    }
+}
+
+impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for RigidTransform<T> {
+    /// The rotation as [`Rotation`]'s `Deserialize` reads it, then
+    /// [`RigidTransform::from_components`] (a non-finite translation is an error).
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let w = RigidTransformWire::<T>::deserialize(d)?;
+        RigidTransform::from_components(w.translation, w.rotation).map_err(D::Error::custom)
+    }
+}
+
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "DualQuaternion", rename = "DualQuaternion", deny_unknown_fields)]
+#[serde(bound(serialize = "T: Serialize", deserialize = "T: Deserialize<'de>"))]
+struct DualQuaternionDef<T> {
+    real: Quaternion<T>,
+    dual: Quaternion<T>,
+}
+by_remote_definition!(DualQuaternion<T> => DualQuaternionDef, [T], ser: [T: Serialize], de: [T: Deserialize<'de>]);
 
 #[derive(Serialize, Deserialize)]
 #[serde(remote = "Euler", rename = "Euler", deny_unknown_fields)]

@@ -388,6 +388,34 @@ impl<T: Real> Mul<DualNumber<T>> for DualQuaternion<T> {
     }
 }
 
+impl<T: Real> DualQuaternion<T> {
+    /// `true` when `self` equals `other` **as a rigid motion** to within the tolerances:
+    /// every component `aᵢ` of `[q_r, q_d]` is within `atol + rtol |bᵢ|` of `other`'s `bᵢ`
+    /// (NumPy's `isclose` rule), or every one is within that of `−bᵢ` — `q̂` and `−q̂` (both
+    /// parts negated together) are the same motion, as `q` and `−q` are the same rotation.
+    /// Negating one part alone is a different motion and is not equal. NaN is never equal.
+    ///
+    /// The componentwise test with `atol = ε` on unit dual quaternions bounds the rotation
+    /// angle between the motions by about `4ε` (the chordal distance is at most `2ε`) and the
+    /// translations' difference by about `2ε (2 + ‖t‖)` (`t = 2 q_d q_r*`); for tolerances stated as an angle and a distance, compare the
+    /// transforms ([`RigidTransform::approx_eq`]).
+    ///
+    /// ```
+    /// use quatkit::{rigid::DualQuaternion, RigidTransform, Rotation};
+    /// let t = RigidTransform::from_components([1.0, -2.0, 0.5], Rotation::from_rotvec([0.3, -1.1, 0.4])?)?;
+    /// let d = t.as_dual_quat();
+    /// assert!(d.approx_eq(-d, 0.0, 0.0)); // the same motion
+    /// assert!(!d.approx_eq(DualQuaternion::new(d.real, -d.dual), 1e-8, 0.0)); // not the same
+    /// assert!(d.approx_eq(d * DualQuaternion::from_array([1.0, 1e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), 1e-11, 0.0));
+    /// # Ok::<(), quatkit::Error>(())
+    /// ```
+    pub fn approx_eq(self, other: Self, atol: T, rtol: T) -> bool {
+        let (a, b) = (self.to_array(), other.to_array());
+        let within = |sign: T| (0..8).all(|i| (a[i] - sign * b[i]).abs() <= atol + rtol * b[i].abs());
+        within(T::one()) || within(-T::one())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,10 +1,11 @@
-//! What the interop tests share: the rotations every conversion is checked on.
+//! What the interop tests share: the rotations and rigid transforms every conversion is
+//! checked on.
 #![allow(dead_code)]
 
 #[path = "../common/strategies.rs"]
 mod strategies;
 
-use quatkit::{Real, Rotation};
+use quatkit::{Real, RigidTransform, Rotation};
 use rand::SeedableRng;
 
 /// The hard cases of the property tests (half turns, angles near 0 and π, gimbal lock,
@@ -32,4 +33,16 @@ pub fn vectors<T: Real>() -> Vec<[T; 3]> {
 pub fn vec_error<T: Real>(a: [T; 3], b: [T; 3]) -> f64 {
     let scale = b.iter().fold(1.0f64, |m, x| m.max(x.as_f64().abs()));
     (0..3).map(|i| (a[i].as_f64() - b[i].as_f64()).abs()).fold(0.0, f64::max) / scale
+}
+
+/// Rigid transforms: every rotation of [`rotations`] (both signs of the quaternion) paired
+/// with a translation from a list that cycles through zero, small, unit-sized, large and
+/// mixed-sign ones.
+pub fn transforms<T: Real>() -> Vec<RigidTransform<T>> {
+    let translations: [[f64; 3]; 5] = [[0.0, 0.0, 0.0], [1e-9, -2e-9, 3e-9], [1.0, -2.0, 0.5], [-1e3, 4e2, 7.5e2], [0.0, 3.0, -1e-3]];
+    rotations::<T>()
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| RigidTransform::from_components(translations[i % translations.len()].map(T::lit), r).unwrap())
+        .collect()
 }
