@@ -13,7 +13,9 @@ def test_demo_claims_all_hold():
     text = out.getvalue()
     assert failed == 0, text
     for needle in ["ij = k", "ji = -k", "Shepperd", "Lerp", "Slerp", "Kolmogorov", "renormalized()", "2 sin(θ/4)",
-                   "RotationSpline: ω and dω/dt continuous", "Magnus: convergence order 4"]:
+                   "RotationSpline: ω and dω/dt continuous", "Magnus: convergence order 4",
+                   "q̂ and −q̂ are one motion", "tip = Σ_k (cos φ_k, sin φ_k, 0)", "a helix",
+                   "the origin moves on the straight line", "DLB at equal weights is ScLERP's midpoint"]:
         assert needle in text
     assert "FAIL" not in text
 

@@ -91,3 +91,50 @@ def test_array_behaviour_and_errors():
         _ = d + d.astype(np.float32)
     r = Rotation.random(2, rng=1)
     assert np.all(DualQuaternion.from_rigid_transform(RigidTransform.from_rotation(r)).to_rigid_transform().rotation == r)
+
+
+def test_approx_equal_is_equality_of_motions():
+    t = RigidTransform.random(6, rng=7, translation_scale=3.0)
+    d = DualQuaternion.from_rigid_transform(t)
+    c = d.components
+    # q̂ and −q̂ (both parts negated) are one motion: equal with no tolerance at all
+    assert d.approx_equal(-d, atol=0.0).tolist() == [True] * 6
+    assert not np.any(d == -d)  # ... but not the same numbers
+    # negating one part alone is another motion (the translation flips, or the rotation does)
+    flip_dual = DualQuaternion(np.concatenate([c[:, :4], -c[:, 4:]], axis=1))
+    flip_real = DualQuaternion(np.concatenate([-c[:, :4], c[:, 4:]], axis=1))
+    assert not np.any(d.approx_equal(flip_dual)) and not np.any(d.approx_equal(flip_real))
+    # the tolerance: atol + rtol |b| per component, on one of eight
+    bumped = c.copy()
+    bumped[:, 6] += 1e-6
+    near = DualQuaternion(bumped)
+    assert np.all(d.approx_equal(near, atol=2e-6)) and not np.any(d.approx_equal(near, atol=5e-7))
+    assert np.all(d.approx_equal(-near, atol=2e-6))  # with the other sign too
+    scale = np.abs(c[:, 6])
+    rtol_needed = 1e-6 / scale
+    assert np.all(d.approx_equal(near, atol=0.0, rtol=float(rtol_needed.max()) * 1.01))
+    assert not np.any(d.approx_equal(near, atol=0.0, rtol=float(rtol_needed.min()) * 0.99))
+    # a motion near another is approx_equal exactly where the transforms are (small tolerances)
+    moved = DualQuaternion.from_rigid_transform(RigidTransform.from_translation([0.0, 0.0, 1e-3]) * t)
+    assert not np.any(d.approx_equal(moved, atol=1e-4)) and np.all(d.approx_equal(moved, atol=1e-3))
+
+
+def test_approx_equal_broadcasts_and_checks():
+    t = RigidTransform.random((3, 1), rng=8)
+    d = DualQuaternion.from_rigid_transform(t)
+    e = DualQuaternion.from_rigid_transform(RigidTransform.random(4, rng=9))
+    eq = d.approx_equal(e)
+    assert eq.shape == (3, 4) and eq.dtype == bool and not eq.any()
+    single = d[0, 0]
+    same = single.approx_equal(-single)
+    assert np.ndim(same) == 0 and bool(same)
+    assert np.all(d.astype(np.float32).approx_equal(-d.astype(np.float32), atol=0.0))
+    with pytest.raises(TypeError, match="float32"):
+        d.approx_equal(d.astype(np.float32))
+    with pytest.raises(TypeError, match="other"):
+        d.approx_equal(t)
+    for bad in (-1.0, np.nan, np.inf):
+        with pytest.raises(ValueError, match="atol"):
+            d.approx_equal(d, atol=bad)
+        with pytest.raises(ValueError, match="rtol"):
+            d.approx_equal(d, rtol=bad)

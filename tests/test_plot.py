@@ -125,3 +125,58 @@ def test_console_script():
         pytest.skip("the quatkit console script is not installed")
     r = subprocess.run([exe, "demo", "--help"], capture_output=True, text=True, check=True)
     assert "--out DIR" in r.stdout and "--no-figures" in r.stdout
+
+
+@needs_mpl
+def test_screw_vs_decoupled_draws_the_transforms():
+    import numpy as np
+
+    from quatkit import RigidTransform, Rotation, TransformSlerp, sclerp
+
+    t0 = RigidTransform.from_components([0.5, -1.0, 0.2], Rotation.from_rotvec([0.1, 0.4, -0.3]))
+    t1 = RigidTransform.from_components([2.0, 1.0, 1.5], Rotation.from_rotvec([0.3, -0.5, 2.2]))
+    n, frames, length = 41, 4, 0.3
+    fig = plot.screw_vs_decoupled(t0, t1, n=n, frames=frames, axis_length=length)
+    screw_ax, straight_ax = fig.axes
+    h, hf = np.linspace(0, 1, n), np.linspace(0, 1, frames)
+    screw = sclerp(t0, t1, h)
+    straight = TransformSlerp([0.0, 1.0], RigidTransform.from_components(
+        np.stack([t0.translation, t1.translation]), Rotation.concatenate([t0.rotation, t1.rotation])), decoupled=True)
+    # the first line of each panel is the body origin: the transforms' translations
+    drawn_screw = np.array(screw_ax.lines[0].get_data_3d()).T
+    drawn_straight = np.array(straight_ax.lines[0].get_data_3d()).T
+    np.testing.assert_allclose(drawn_screw, screw.translation, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(drawn_straight, straight(h).translation)
+    # the decoupled origin moves on the straight line (1 - h) t0 + h t1; the screw one does not
+    line = np.outer(1 - h, t0.translation) + np.outer(h, t1.translation)
+    np.testing.assert_allclose(drawn_straight, line, rtol=0, atol=1e-14)
+    assert np.max(np.linalg.norm(drawn_screw - line, axis=1)) > 0.1
+    # then the body frames: x, y, z axes of the poses at `frames` evenly spaced h
+    for panel, poses in ((screw_ax, sclerp(t0, t1, hf)), (straight_ax, straight(hf))):
+        m = poses.rotation.as_matrix()
+        for k in range(3):
+            for j in range(frames):
+                seg = np.array(panel.lines[1 + k * frames + j].get_data_3d()).T
+                np.testing.assert_allclose(seg[0], poses.translation[j], rtol=0, atol=1e-14)
+                np.testing.assert_allclose(seg[1], poses.translation[j] + length * m[j][:, k], rtol=0, atol=1e-14)
+        dots = np.array(panel.collections[0]._offsets3d).T
+        np.testing.assert_allclose(dots, poses.translation, rtol=0, atol=1e-14)
+    # the screw axis (the last line of the screw panel): the origin's helix keeps one distance from it
+    a = np.array(screw_ax.lines[-1].get_data_3d()).T
+    u = (a[1] - a[0]) / np.linalg.norm(a[1] - a[0])
+    dist = np.linalg.norm(np.cross(drawn_screw - a[0], u), axis=1)
+    assert dist.min() > 0.1
+    np.testing.assert_allclose(dist, dist[0], rtol=1e-12)
+    assert len(straight_ax.lines) == 1 + 3 * frames  # no axis on the decoupled side
+    # both panels share the limits
+    assert screw_ax.get_xlim3d() == straight_ax.get_xlim3d() and screw_ax.get_zlim3d() == straight_ax.get_zlim3d()
+
+
+@needs_mpl
+def test_screw_vs_decoupled_checks_its_arguments():
+    from quatkit import RigidTransform
+
+    with pytest.raises(ValueError, match="t0 must be a single RigidTransform"):
+        plot.screw_vs_decoupled(RigidTransform.identity(2), RigidTransform.identity())
+    with pytest.raises(ValueError, match="frames"):
+        plot.screw_vs_decoupled(frames=1)

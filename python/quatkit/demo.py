@@ -14,6 +14,7 @@ import sys
 import numpy as np
 
 from . import Quaternion, Rotation, RotationSpline, Slerp, Squad, angular_velocity, integrate_angular_velocity, lerp, slerp
+from . import DualQuaternion, RigidTransform, TransformSlerp, sclerp
 from . import so3
 
 EPS = np.finfo(np.float64).eps
@@ -266,6 +267,7 @@ def run(out=sys.stdout, figures_dir=None) -> int:
     rep.close("slerp(h) = (q1 q0*)^h q0, the lecture's power form", float(slerp(r_start, r_end, 0.3).distance(power)), 8 * EPS)
 
     _trajectories(rep)
+    _rigid_motions(rep)
     if figures_dir is not None:
         _figures(rep, figures_dir)
 
@@ -340,6 +342,79 @@ def _trajectories(rep: Report) -> None:
     phi = np.array([0.3, -1.2, 2.0])
     rep.close("so3: J_l(φ) J_l(φ)⁻¹ = I", float(np.max(np.abs(so3.left_jacobian(phi) @ so3.left_jacobian_inv(phi) - np.eye(3)))), 8 * EPS)
     rep.close("so3: J_r(φ) = J_l(φ)ᵀ", float(np.max(np.abs(so3.right_jacobian(phi) - so3.left_jacobian(phi).T))), 4 * EPS)
+
+
+def _rigid_motions(rep: Report) -> None:
+    from .plot import default_poses
+
+    rep.section("Rigid motions: T = (R, t), p' = R p + t;  a * b is \"b first, then a\"")
+    a = RigidTransform.from_components([1.0, -0.5, 2.0], Rotation.from_rotvec([0.3, -0.8, 0.5]))
+    b = RigidTransform.from_components([-0.4, 1.5, 0.3], Rotation.from_rotvec([1.1, 0.2, -0.4]))
+    p = np.array([0.3, -1.2, 2.5])
+    rep.close("(a * b) p = a (b p)", float(np.abs((a * b).apply(p) - a.apply(b.apply(p))).max()), 32 * EPS)
+    rep.close("as_matrix(a * b) = A B (4×4 homogeneous)", float(np.abs((a * b).as_matrix() - a.as_matrix() @ b.as_matrix()).max()), 32 * EPS)
+    R, t = a.rotation.as_matrix(), a.translation
+    rep.close("a⁻¹ = (Rᵀ, −Rᵀ t)", float(np.abs(a.inv().as_matrix()[:3] - np.c_[R.T, -R.T @ t]).max()), 32 * EPS)
+
+    rep.section("Dual quaternions: q̂ = q_r + ε q_d,  q_d = ½ t q_r,  ε² = 0")
+    da, db = DualQuaternion.from_rigid_transform(a), DualQuaternion.from_rigid_transform(b)
+    q_r = a.rotation.quaternion
+    rep.close("q_d = ½ [0, t] q_r", float(abs(da.dual - 0.5 * Quaternion(0.0, *t) * q_r)), 16 * EPS)
+    rep.check("the product of dual quaternions is the composition: q̂_a q̂_b = q̂(a * b)",
+              bool((da * db).to_rigid_transform().approx_equal(a * b, atol=1e-14)))
+    rep.check("q̂ and −q̂ are one motion (approx_equal), though not one dual quaternion (==)",
+              bool(da.approx_equal(-da, atol=0.0) and not np.any(da == -da)
+                   and (-da).to_rigid_transform().approx_equal(a, atol=4 * EPS)))
+    rep.check("negating only the dual part is another motion",
+              not bool(da.approx_equal(DualQuaternion(np.r_[da.components[:4], -da.components[4:]]))))
+
+    rep.section("A robot arm: the chain of poses, base to tip")
+    angles = np.array([0.3, -0.5, 0.8])
+    joints = Rotation.from_rotvec(np.outer(angles, [0.0, 0.0, 1.0]))  # three revolute joints about z
+    links = RigidTransform.from_translation([[1.0, 0.0, 0.0]] * 3)  # 1 m links along x
+    arm = [RigidTransform.identity()]
+    for j, link in zip(joints, links):
+        arm.append(arm[-1] * j * link)
+    tip = arm[-1].apply([0.0, 0.0, 0.0])
+    phi = np.cumsum(angles)
+    planar = np.array([np.cos(phi).sum(), np.sin(phi).sum(), 0.0])
+    rep.say(f"joint angles {angles} rad about z, 1 m links: the gripper at {tip.round(12)}")
+    rep.close("tip = Σ_k (cos φ_k, sin φ_k, 0), φ_k = θ_1 + … + θ_k (planar arm)", float(np.abs(tip - planar).max()), 16 * EPS)
+    rep.close("the gripper's heading is φ_3 = θ_1 + θ_2 + θ_3", abs(arm[-1].rotation.magnitude() - phi[-1]), 8 * EPS)
+
+    rep.section("Screw motion (ScLERP) vs decoupled interpolation between the same two poses")
+    t0, t1 = default_poses()
+    keys = RigidTransform.from_components(np.stack([t0.translation, t1.translation]), Rotation.concatenate([t0.rotation, t1.rotation]))
+    h = np.linspace(0.0, 1.0, 101)
+    screw, straight = TransformSlerp([0.0, 1.0], keys)(h), TransformSlerp([0.0, 1.0], keys, decoupled=True)(h)
+    rep.check("TransformSlerp is sclerp(t0, t1, h) = t0 (t0⁻¹ t1)^h", bool(np.all(screw.approx_equal(sclerp(t0, t1, h), atol=1e-14))))
+    axis, moment, angle, slide = DualQuaternion.from_rigid_transform(t1 * t0.inv()).as_screw(displacement=True)
+    rep.say(f"Chasles: t1 t0⁻¹ turns {np.degrees(angle):.1f}° about the line through {np.cross(axis, moment).round(3)} "
+            f"along {axis.round(3)} and slides {slide:.3f} along it")
+    origin = screw.translation
+    radius = np.linalg.norm(np.cross(origin - np.cross(axis, moment), axis), axis=1)
+    rep.close("screw: the body origin keeps its distance from the screw axis (a helix)", float(np.ptp(radius)), 1e-13)
+    rep.close("screw: the slide along the axis is proportional to h", float(np.abs(origin @ axis - origin[0] @ axis - h * slide).max()), 1e-13)
+    line = np.outer(1 - h, t0.translation) + np.outer(h, t1.translation)
+    rep.close("decoupled: the origin moves on the straight line (1 − h) t0 + h t1", float(np.abs(straight.translation - line).max()), 1e-14)
+    rep.close("both slerp the rotation: the same R(h) at every h (rad)", float(np.max(screw.rotation.distance(straight.rotation))), 1e-14)
+    gap = np.linalg.norm(screw.translation - straight.translation, axis=1)
+    rep.say(f"the paths differ only in the translation: up to {gap.max():.3f} apart (at h = {h[np.argmax(gap)]:.2f}); "
+            f"origin path lengths {np.linalg.norm(np.diff(origin, axis=0), axis=1).sum():.3f} (screw) "
+            f"and {np.linalg.norm(t1.translation - t0.translation):.3f} (straight)")
+
+    rep.section("Skinning: dual-quaternion linear blending (DLB) of two bones")
+    bones = RigidTransform.random(2, rng=1)
+    dq = DualQuaternion.from_rigid_transform(bones)
+    skin = DualQuaternion.blend(dq, [[1.0, 0.0], [0.5, 0.5]])
+    rep.check("weights (1, 0): bone 0, to rounding", bool(skin[0].to_rigid_transform().approx_equal(bones[0], atol=4 * EPS)))
+    rep.close("weights (½, ½): a unit dual quaternion, so a rigid motion (|q̂| = 1 + ε0)",
+              float(np.abs(skin[1].norm() - [1.0, 0.0]).max()), 4 * EPS)
+    rep.check("DLB at equal weights is ScLERP's midpoint (half-angle identity of dual numbers)",
+              bool(skin[1].to_rigid_transform().approx_equal(sclerp(bones[0], bones[1], 0.5), atol=1e-14)))
+    lbs = 0.5 * (bones[0].as_matrix() + bones[1].as_matrix())  # linear blend skinning, for comparison
+    rep.say(f"linear blending of the matrices instead: det of the 3×3 block {np.linalg.det(lbs[:3, :3]):.3f} "
+            "(it shrinks the skin: the candy-wrapper effect); DLB's is 1")
 
 
 def _figures(rep: Report, directory) -> None:

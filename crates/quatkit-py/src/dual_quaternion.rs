@@ -389,8 +389,8 @@ impl PyDualQuaternion {
     /// component of ``[q_r, q_d]`` within ``atol + rtol |b|`` of ``other``'s ``b`` (NumPy's
     /// ``isclose`` rule), or every one within that of ``−b`` — ``q̂`` and ``−q̂`` (both parts
     /// negated) are one motion, as ``q`` and ``−q`` are one rotation (``Rotation.approx_equal``,
-    /// ``RigidTransform.approx_equal``). Negating one part alone is a different motion. NaN is
-    /// never equal. Broadcast. For tolerances as an angle and a distance, compare
+    /// ``RigidTransform.approx_equal``). Negating one part alone is a different motion.
+    /// Broadcast. For tolerances as an angle and a distance, compare
     /// ``to_rigid_transform()`` with ``RigidTransform.approx_equal``.
     #[pyo3(signature = (other, atol = 1e-8, rtol = 0.0))]
     fn approx_equal<'py>(&self, py: Python<'py>, other: &Bound<'py, PyAny>, atol: f64, rtol: f64) -> PyResult<Bound<'py, PyAny>> {

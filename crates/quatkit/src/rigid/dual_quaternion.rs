@@ -407,6 +407,8 @@ impl<T: Real> DualQuaternion<T> {
     /// assert!(d.approx_eq(-d, 0.0, 0.0)); // the same motion
     /// assert!(!d.approx_eq(DualQuaternion::new(d.real, -d.dual), 1e-8, 0.0)); // not the same
     /// assert!(d.approx_eq(d * DualQuaternion::from_array([1.0, 1e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]), 1e-11, 0.0));
+    /// let nan = DualQuaternion::from_array([f64::NAN; 8]);
+    /// assert!(!nan.approx_eq(nan, 1.0, 1.0));
     /// # Ok::<(), quatkit::Error>(())
     /// ```
     pub fn approx_eq(self, other: Self, atol: T, rtol: T) -> bool {
