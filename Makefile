@@ -105,9 +105,12 @@ scipy-suite: build
 	$(VPY) tools/scipy_suite.py
 
 # The HTML reference (Sphinx: autodoc of the built package, numpydoc; the lecture walk-through
-# and its figures made at build time) in docs/_build/html; any warning is an error.
+# and its figures made at build time, the guides' examples run) in docs/_build/html; any
+# warning is an error (unresolved references and undocumented exports included: docs/conf.py),
+# all of them reported (--keep-going). -E: a fresh environment, so that every page, example
+# and API entry is made from the extension just built (Sphinx cannot see it change).
 docs: build
-	$(VPY) -m sphinx -W -b html -q docs docs/_build/html
+	$(VPY) -m sphinx -W --keep-going -E -b html -q docs docs/_build/html
 
 demo: build
 	$(VPY) -m quatkit demo
