@@ -9,6 +9,7 @@ use interop_common::{rotations, transforms};
 use quatkit::convert::davenport::DavenportAxes;
 use quatkit::convert::euler::{Euler, EulerSequence};
 use quatkit::trajectory::{Boundary, Frame, Interpolator, Motion, Order, RotationSpline, Slerp, Squad};
+use quatkit::rigid::TransformSlerp;
 use quatkit::{DualQuaternion, Error, Quaternion, Real, RigidTransform, Rotation};
 use serde::de::value::{Error as ValueError, SeqDeserializer};
 use serde::Deserialize;
@@ -333,4 +334,28 @@ fn a_deserialised_transform_is_checked() {
     let entries = vec![("rotation", vec![1.0, 0.0, 0.0, 0.0]), ("translation", vec![0.0, f64::NAN, 0.0])];
     let e = RigidTransform::<f64>::deserialize(MapDeserializer::<_, ValueError>::new(entries.into_iter())).unwrap_err();
     assert!(e.to_string().contains("non-finite"), "{e}");
+}
+
+#[test]
+fn transform_slerp_is_rebuilt_bit_for_bit() {
+    let keys: Vec<RigidTransform<f64>> = transforms::<f64>().into_iter().step_by(37).take(5).collect();
+    let times = [0.0, 0.5, 1.25, 2.0, 4.0];
+    for decoupled in [false, true] {
+        let interp = TransformSlerp::new(&times, &keys, decoupled).unwrap();
+        let json = serde_json::to_value(&interp).unwrap();
+        assert_eq!(json["decoupled"], json!(decoupled));
+        assert_eq!(json["times"], json!(times));
+        let back: TransformSlerp<f64> = serde_json::from_value(json).unwrap();
+        assert_eq!(back.keys(), interp.keys());
+        for t in [0.0, 0.3, 0.5, 1.0, 1.7, 3.99, 4.0] {
+            assert_eq!(back.transform(t).unwrap(), interp.transform(t).unwrap(), "{t} {decoupled}");
+        }
+    }
+    // the constructor's checks on the way in
+    let t = serde_json::to_value(keys[0]).unwrap();
+    let unsorted = json!({"times": [0.0, 0.0], "transforms": [t, t], "decoupled": false});
+    let e = serde_json::from_value::<TransformSlerp<f64>>(unsorted).unwrap_err();
+    assert!(e.to_string().contains("increasing"), "{e}");
+    let short = json!({"times": [0.0], "transforms": [t], "decoupled": true});
+    assert!(serde_json::from_value::<TransformSlerp<f64>>(short).is_err());
 }

@@ -15,6 +15,7 @@
 //! | [`RotationSpline<T>`] | `{times, rotations, start, end}` (and `extrapolate: true` if on), both ends as [`Boundary::AngularVelocity`] of the knot rates `ω₀`, `ωₙ` | [`RotationSpline::new`]: the knot equations are solved again, so the curve is the same to rounding (not bit for bit) and a natural spline comes back as the clamped spline with its own end rates (the same curve) |
 //! | [`RigidTransform<T>`] | `{rotation, translation}`: the rotation as above, `translation` `[t_x, t_y, t_z]` | the rotation as above, then [`RigidTransform::from_components`]: NaN/∞ is an error |
 //! | [`DualQuaternion<T>`] | `{real, dual}`, each a quaternion as above | as it is (plain algebra, any eight numbers) |
+//! | [`TransformSlerp<T>`] | the keyframes, `{times, transforms, decoupled}` | [`TransformSlerp::new`] (every check): the same interpolator, bit for bit |
 //! | [`Error`] | `Serialize` only, externally tagged: `{"TooFew": {"what": …, "needed": 2, …}}` | not offered: its `what` fields are `&'static str` names of quatkit's functions, which deserialising could only produce by leaking memory; `to_string()` is the message |
 //!
 //! Interpolators store what their constructors derive from the keys (rates, control points,
@@ -52,6 +53,7 @@ use crate::convert::euler::{Euler, EulerSequence};
 use crate::error::Error;
 use crate::real::Real;
 use crate::trajectory::{Boundary, Frame, Interpolator, Motion, Order, RotationSpline, Slerp, Squad};
+use crate::rigid::TransformSlerp;
 use crate::{DualQuaternion, Quaternion, RigidTransform, Rotation};
 use ::serde::de::Error as _;
 use ::serde::ser::Error as _;
@@ -245,6 +247,30 @@ macro_rules! by_keyframes {
     )*};
 }
 by_keyframes!(Slerp => Slerp::new, Squad => Squad::new);
+
+/// What a TransformSlerp is built from.
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "TransformSlerp", deny_unknown_fields)]
+#[serde(bound(serialize = "T: Real + Serialize", deserialize = "T: Real + Deserialize<'de>"))]
+struct TransformKeyframesWire<'a, T: Clone> {
+    times: Cow<'a, [T]>,
+    transforms: Cow<'a, [RigidTransform<T>]>,
+    decoupled: bool,
+}
+
+impl<T: Real + Serialize> Serialize for TransformSlerp<T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        TransformKeyframesWire { times: Cow::Borrowed(self.times()), transforms: Cow::Borrowed(self.keys()), decoupled: self.decoupled() }.serialize(s)
+    }
+}
+
+impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for TransformSlerp<T> {
+    /// Rebuilt from the keyframes by [`TransformSlerp::new`], with all its checks.
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let w = TransformKeyframesWire::<T>::deserialize(d)?;
+        TransformSlerp::new(&w.times, &w.transforms, w.decoupled).map_err(D::Error::custom)
+    }
+}
 
 #[derive(Serialize, Deserialize)]
 #[serde(rename = "RotationSpline", deny_unknown_fields)]
