@@ -16,7 +16,7 @@
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
 use pyo3::prelude::*;
-use quatkit::batch::{Append, Output};
+use quatkit::batch::{Append, Output, Uninit};
 use quatkit::Error;
 use std::marker::PhantomData;
 
@@ -146,7 +146,16 @@ impl<E: bytemuck::Pod> Buffer<E> {
             if bytes >= HUGE_PAGE_ADVICE_BYTES {
                 advise_huge_pages(v.spare_capacity_mut());
             }
-            kernel(Dest::Append(Append::new(&mut v, n))).map_err(BufferError::Kernel)?;
+            let mut filled = false;
+            let slots = v.spare_capacity_mut().get_mut(..n).ok_or_else(|| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
+            kernel(Dest::Uninit(Uninit::new(slots, &mut filled))).map_err(BufferError::Kernel)?;
+            if !filled {
+                return Err(BufferError::Memory(crate::errors::internal("a kernel returned without writing its result")));
+            }
+            // SAFETY: `len` was 0 and the capacity holds the `n` slots (`get_mut(..n)` succeeded);
+            // they are initialised: `filled` is set only by an `Uninit` write method once it has
+            // written every one of them.
+            unsafe { v.set_len(n) };
             return Ok(Buffer::Heap(v));
         }
         // one huge page more than needed, so that the data can start on a huge-page boundary
@@ -206,8 +215,10 @@ pub enum BufferError {
 pub enum Dest<'a, E> {
     /// New elements of a `Vec`.
     Append(Append<'a, E>),
-    /// Initialised elements to overwrite (zeroed pages of a memory map, a stack slot).
+    /// Initialised elements to overwrite (pages of a memory map, a stack slot).
     Slice(&'a mut [E]),
+    /// The spare capacity of a new `Vec`, written in place.
+    Uninit(Uninit<'a, E>),
 }
 
 impl<E: Send> Output<E> for Dest<'_, E> {
@@ -215,6 +226,7 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.len(),
             Dest::Slice(s) => s.len(),
+            Dest::Uninit(u) => u.len(),
         }
     }
 
@@ -222,6 +234,7 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.write_each_with(init, f),
             Dest::Slice(s) => s.write_each_with(init, f),
+            Dest::Uninit(u) => u.write_each_with(init, f),
         }
     }
 
@@ -229,6 +242,7 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.write_each_with_from(parallel_from, init, f),
             Dest::Slice(s) => s.write_each_with_from(parallel_from, init, f),
+            Dest::Uninit(u) => u.write_each_with_from(parallel_from, init, f),
         }
     }
 
@@ -244,6 +258,7 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.write_blocks_with_from(parallel_from, init, fill),
             Dest::Slice(s) => s.write_blocks_with_from(parallel_from, init, fill),
+            Dest::Uninit(u) => u.write_blocks_with_from(parallel_from, init, fill),
         }
     }
 }

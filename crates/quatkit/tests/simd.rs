@@ -67,19 +67,38 @@ fn ulps<T: Real, const N: usize>(a: [T; N], b: [T; N], scale: T) -> f64 {
 }
 
 /// Runs `kernel` into a fresh Vec of `n` elements (the Append path) and into a buffer.
-fn both_outputs<O: Copy + Default + Send + PartialEq + std::fmt::Debug>(
+/// The kernel's result through each kind of output — a new `Vec` ([`batch::Append`]), an
+/// initialised buffer (`&mut [O]`) and uninitialised capacity ([`batch::Uninit`]) — checked
+/// to agree (values and errors) and returned.
+fn outputs_agree<O: Copy + Default + Send + PartialEq + std::fmt::Debug>(
     n: usize,
     kernel: impl Fn(batch::Append<'_, O>) -> Result<(), Error>,
     kernel_slice: impl Fn(&mut [O]) -> Result<(), Error>,
+    kernel_uninit: impl Fn(batch::Uninit<'_, O>) -> Result<(), Error>,
 ) -> Result<Vec<O>, Error> {
     let mut fresh = Vec::new();
     let r = kernel(batch::Append::new(&mut fresh, n));
     let mut buf = vec![O::default(); n];
     let r2 = kernel_slice(&mut buf);
     assert_eq!(r, r2, "Append and slice outputs report the same");
+    let mut spare: Vec<O> = Vec::with_capacity(n);
+    let mut filled = false;
+    let r3 = kernel_uninit(batch::Uninit::new(&mut spare.spare_capacity_mut()[..n], &mut filled));
+    assert_eq!(r, r3, "Append and Uninit outputs report the same");
     r?;
+    assert!(filled, "an Uninit output that returned Ok wrote every slot");
+    // SAFETY: `filled`: the Uninit output wrote all `n` slots of the capacity
+    unsafe { spare.set_len(n) };
     assert_eq!(fresh, buf, "Append and slice outputs agree");
+    assert_eq!(fresh, spare, "Append and Uninit outputs agree");
     Ok(fresh)
+}
+
+/// [`outputs_agree`] of one kernel expression `|o| kernel(…, o)`, written once.
+macro_rules! every_output {
+    ($n:expr, |$o:ident| $kernel:expr) => {
+        outputs_agree($n, |$o| $kernel, |$o| $kernel, |$o| $kernel)
+    };
 }
 
 fn check_quats<T: Real>(what: &str, got: &[[T; 4]], want: &[[T; 4]], bound_ulps: f64, unit: bool) {
@@ -96,7 +115,7 @@ fn check_quats<T: Real>(what: &str, got: &[[T; 4]], want: &[[T; 4]], bound_ulps:
 fn compose_case<T: Real>() {
     for n in LENGTHS {
         let (a, b) = (random_quats::<T>(n, 1), random_quats::<T>(n, 2));
-        let run = || both_outputs(n, |o| batch::compose(&a, &b, o), |o| batch::compose(&a, &b, o)).unwrap();
+        let run = || every_output!(n, |o| batch::compose(&a, &b, o)).unwrap();
         let (reference, others) = at_each_level(run);
         for (l, got) in others {
             check_quats::<T>(&format!("compose {l:?} n={n}"), &got, &reference, 0.0, true);
@@ -104,8 +123,8 @@ fn compose_case<T: Real>() {
         // broadcasting either side
         if n > 0 {
             let one = [a[0]];
-            let (r1, o1) = at_each_level(|| both_outputs(n, |o| batch::compose(&one, &b, o), |o| batch::compose(&one, &b, o)).unwrap());
-            let (r2, o2) = at_each_level(|| both_outputs(n, |o| batch::compose(&b, &one, o), |o| batch::compose(&b, &one, o)).unwrap());
+            let (r1, o1) = at_each_level(|| every_output!(n, |o| batch::compose(&one, &b, o)).unwrap());
+            let (r2, o2) = at_each_level(|| every_output!(n, |o| batch::compose(&b, &one, o)).unwrap());
             for (l, got) in o1 {
                 check_quats::<T>(&format!("compose broadcast left {l:?}"), &got, &r1, 0.0, true);
             }
@@ -149,10 +168,17 @@ fn chains_of_compositions_stay_unit() {
     }
 }
 
-fn unary_quat_case<T: Real>(what: &str, bound: f64, unit: bool, k: impl Fn(&[[T; 4]], batch::Append<'_, [T; 4]>) -> Result<(), Error>, ks: impl Fn(&[[T; 4]], &mut [[T; 4]]) -> Result<(), Error>) {
+fn unary_quat_case<T: Real>(
+    what: &str,
+    bound: f64,
+    unit: bool,
+    k: impl Fn(&[[T; 4]], batch::Append<'_, [T; 4]>) -> Result<(), Error>,
+    ks: impl Fn(&[[T; 4]], &mut [[T; 4]]) -> Result<(), Error>,
+    ku: impl Fn(&[[T; 4]], batch::Uninit<'_, [T; 4]>) -> Result<(), Error>,
+) {
     for n in LENGTHS {
         let a = random_quats::<T>(n, 3);
-        let (reference, others) = at_each_level(|| both_outputs(n, |o| k(&a, o), |o| ks(&a, o)).unwrap());
+        let (reference, others) = at_each_level(|| outputs_agree(n, |o| k(&a, o), |o| ks(&a, o), |o| ku(&a, o)).unwrap());
         for (l, got) in others {
             check_quats::<T>(&format!("{what} {l:?} n={n}"), &got, &reference, bound, unit);
         }
@@ -161,10 +187,10 @@ fn unary_quat_case<T: Real>(what: &str, bound: f64, unit: bool, k: impl Fn(&[[T;
 
 #[test]
 fn inverse_renormalize_agree() {
-    unary_quat_case::<f64>("inverse", 0.0, true, |a, o| batch::inverse(a, o), |a, o| batch::inverse(a, o));
-    unary_quat_case::<f32>("inverse", 0.0, true, |a, o| batch::inverse(a, o), |a, o| batch::inverse(a, o));
-    unary_quat_case::<f64>("renormalize", 0.0, true, |a, o| batch::renormalize(a, o), |a, o| batch::renormalize(a, o));
-    unary_quat_case::<f32>("renormalize", 2.0, true, |a, o| batch::renormalize(a, o), |a, o| batch::renormalize(a, o));
+    unary_quat_case::<f64>("inverse", 0.0, true, |a, o| batch::inverse(a, o), |a, o| batch::inverse(a, o), |a, o| batch::inverse(a, o));
+    unary_quat_case::<f32>("inverse", 0.0, true, |a, o| batch::inverse(a, o), |a, o| batch::inverse(a, o), |a, o| batch::inverse(a, o));
+    unary_quat_case::<f64>("renormalize", 0.0, true, |a, o| batch::renormalize(a, o), |a, o| batch::renormalize(a, o), |a, o| batch::renormalize(a, o));
+    unary_quat_case::<f32>("renormalize", 2.0, true, |a, o| batch::renormalize(a, o), |a, o| batch::renormalize(a, o), |a, o| batch::renormalize(a, o));
 }
 
 /// Raw quaternions with the hard cases mixed in: huge, tiny, subnormal, zero, NaN, ∞.
@@ -187,7 +213,7 @@ fn normalize_case<T: Real>() {
     let finite_specials = [[big; 4], [big, T::zero(), T::zero(), T::zero()], [tiny; 4], [sub; 4], [sub, T::zero(), sub, T::zero()], [T::lit(1e-20); 4]];
     for n in LENGTHS {
         let q = raw_quats::<T>(n, &finite_specials);
-        let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::normalize(&q, o), |o| batch::normalize(&q, o)).unwrap());
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::normalize(&q, o)).unwrap());
         for (l, got) in others {
             check_quats::<T>(&format!("normalize {l:?} n={n}"), &got, &reference, f32_only(1.0), true);
         }
@@ -200,7 +226,7 @@ fn normalize_case<T: Real>() {
             if n > 2 {
                 q[n - 1] = [T::zero(); 4];
             }
-            let (r, others) = at_each_level(|| both_outputs(n, |o| batch::normalize(&q, o), |o| batch::normalize(&q, o)));
+            let (r, others) = at_each_level(|| every_output!(n, |o| batch::normalize(&q, o)));
             let e = r.unwrap_err();
             assert_eq!(e.index(), Some(n / 2));
             for (l, got) in others {
@@ -220,8 +246,8 @@ fn normalize_scalar_last_case<T: Real>() {
         let q = raw_quats::<T>(n, &specials);
         let xyzw = last(&q);
         for (l, (got, want)) in all_levels(|| {
-            let got = both_outputs(n, |o| batch::normalize_scalar_last(&xyzw, o), |o| batch::normalize_scalar_last(&xyzw, o)).unwrap();
-            (got, both_outputs(n, |o| batch::normalize(&q, o), |o| batch::normalize(&q, o)).unwrap())
+            let got = every_output!(n, |o| batch::normalize_scalar_last(&xyzw, o)).unwrap();
+            (got, every_output!(n, |o| batch::normalize(&q, o)).unwrap())
         }) {
             assert_eq!(got, want, "{l:?} n={n}");
         }
@@ -229,7 +255,7 @@ fn normalize_scalar_last_case<T: Real>() {
     let mut q = raw_quats::<T>(40_000, &[]);
     q[123] = [T::nan(), T::one(), T::zero(), T::zero()];
     let xyzw = last(&q);
-    for (l, got) in all_levels(|| both_outputs(q.len(), |o| batch::normalize_scalar_last(&xyzw, o), |o| batch::normalize_scalar_last(&xyzw, o))) {
+    for (l, got) in all_levels(|| every_output!(q.len(), |o| batch::normalize_scalar_last(&xyzw, o))) {
         assert_eq!(got.unwrap_err().index(), Some(123), "{l:?}");
     }
 }
@@ -252,9 +278,9 @@ fn apply_case<T: Real>() {
         for scale in [1.0, 1e-30, 1e30] {
             let p = random_vecs::<T>(n, 5, scale);
             for inverse in [false, true] {
-                let k = |q: &[[T; 4]], p: &[[T; 3]], o: &mut [[T; 3]]| if inverse { batch::apply_inverse(q, p, o) } else { batch::apply(q, p, o) };
-                let ka = |q: &[[T; 4]], p: &[[T; 3]], o: batch::Append<'_, [T; 3]>| if inverse { batch::apply_inverse(q, p, o) } else { batch::apply(q, p, o) };
-                let (reference, others) = at_each_level(|| both_outputs(n, |o| ka(&q, &p, o), |o| k(&q, &p, o)).unwrap());
+                let (reference, others) = at_each_level(|| {
+                    every_output!(n, |o| if inverse { batch::apply_inverse(&q, &p, o) } else { batch::apply(&q, &p, o) }).unwrap()
+                });
                 for (l, got) in others {
                     for i in 0..n {
                         let s = T::norm_of(&p[i]);
@@ -270,7 +296,7 @@ fn apply_case<T: Real>() {
     let q = random_quats::<T>(19, 6);
     let mut p = random_vecs::<T>(19, 7, 1.0);
     p[2] = [big; 3];
-    let (r, others) = at_each_level(|| both_outputs(19, |o| batch::apply(&q, &p, o), |o| batch::apply(&q, &p, o)));
+    let (r, others) = at_each_level(|| every_output!(19, |o| batch::apply(&q, &p, o)));
     for (l, got) in others {
         assert_eq!(got.is_ok(), r.is_ok(), "{l:?}");
         match (&got, &r) {
@@ -284,7 +310,7 @@ fn apply_case<T: Real>() {
     p[11] = [big, big, T::zero()]; // rotated about x, (big, big·cos, big·sin): finite; about z it would not be
     let q2 = [Rotation::<T>::from_rotvec([T::zero(), T::zero(), T::lit(0.7)]).unwrap().to_array()];
     for q in [q, q2] {
-        let (r, others) = at_each_level(|| both_outputs(17, |o| batch::apply(&q, &p, o), |o| batch::apply(&q, &p, o)));
+        let (r, others) = at_each_level(|| every_output!(17, |o| batch::apply(&q, &p, o)));
         for (l, got) in others {
             assert_eq!(got.as_ref().err(), r.as_ref().err(), "{l:?}");
         }
@@ -300,7 +326,7 @@ fn apply_agrees_and_reports_the_same_overflow() {
 fn to_matrix_case<T: Real>() {
     for n in LENGTHS {
         let q = random_quats::<T>(n, 9);
-        let (reference, others) = at_each_level(|| both_outputs::<Matrix3<T>>(n, |o| batch::to_matrix(&q, o), |o| batch::to_matrix(&q, o)).unwrap());
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::to_matrix(&q, o)).unwrap());
         for (l, got) in others {
             for i in 0..n {
                 let (g, w) = (got[i].as_flattened(), reference[i].as_flattened());
@@ -456,7 +482,7 @@ fn rotvec_case<T: Real>() {
     for n in LENGTHS {
         for scale in [1.0, 1e-3, 10.0, 1e-30] {
             let v = random_vecs::<T>(n, 23, scale);
-            let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::from_rotvec(&v, o), |o| batch::from_rotvec(&v, o)).unwrap());
+            let (reference, others) = at_each_level(|| every_output!(n, |o| batch::from_rotvec(&v, o)).unwrap());
             for (l, got) in others {
                 for i in 0..n {
                     // the map's own condition: an ulp of θ moves q by θ/2 ulp
@@ -465,7 +491,7 @@ fn rotvec_case<T: Real>() {
                 }
             }
             let q = random_quats::<T>(n, 24);
-            let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::to_rotvec(&q, o), |o| batch::to_rotvec(&q, o)).unwrap());
+            let (reference, others) = at_each_level(|| every_output!(n, |o| batch::to_rotvec(&q, o)).unwrap());
             for (l, got) in others {
                 for i in 0..n {
                     let d = ulps(got[i], reference[i], T::norm_of(&reference[i]).max(T::min_positive_value()));
@@ -481,12 +507,12 @@ fn rotvec_case<T: Real>() {
     for (k, s) in specials.iter().enumerate() {
         v[k * 3] = *s;
     }
-    let (reference, others) = at_each_level(|| both_outputs(19, |o| batch::from_rotvec(&v, o), |o| batch::from_rotvec(&v, o)).unwrap());
+    let (reference, others) = at_each_level(|| every_output!(19, |o| batch::from_rotvec(&v, o)).unwrap());
     for (l, got) in others {
         check_quats::<T>(&format!("from_rotvec specials {l:?}"), &got, &reference, trig_ulps::<T>(), true);
     }
     v[7] = [T::nan(), T::zero(), T::zero()];
-    let (r, others) = at_each_level(|| both_outputs(19, |o| batch::from_rotvec(&v, o), |o| batch::from_rotvec(&v, o)));
+    let (r, others) = at_each_level(|| every_output!(19, |o| batch::from_rotvec(&v, o)));
     assert_eq!(r.as_ref().unwrap_err().index(), Some(7));
     for (l, got) in others {
         assert_eq!(got.unwrap_err(), *r.as_ref().unwrap_err(), "{l:?}");
@@ -536,7 +562,7 @@ fn slerp_case<T: Real>() {
                 _ => {}
             }
         }
-        let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::slerp(&a, &b, &h, o), |o| batch::slerp(&a, &b, &h, o)).unwrap());
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::slerp(&a, &b, &h, o)).unwrap());
         for (l, got) in others {
             for i in 0..n {
                 // radians between the two results, scaled by how far h reaches

@@ -22,6 +22,7 @@
 
 use crate::error::Error;
 use rayon::prelude::*;
+use std::mem::MaybeUninit;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// From this many elements on, work is split across rayon's threads (its start-up costs
@@ -313,6 +314,96 @@ impl<O: Send> Output<O> for Append<'_, O> {
             fill(&mut state, start, part);
             self.vec.extend_from_slice(part);
         }
+        Ok(())
+    }
+}
+
+/// Uninitialised slots to fill — the spare capacity of a `Vec` whose owner sets its length
+/// afterwards — written in place with no per-element bookkeeping and no zero fill first.
+/// Every write method writes every slot exactly once and only then sets the `filled` flag
+/// given to [`new`](Self::new); an owner that makes the slots part of its `Vec` checks that
+/// flag first (a kernel that returns without writing its output leaves it `false`).
+///
+/// ```
+/// use quatkit::batch::{self, Uninit};
+/// let q = [[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+/// let mut v: Vec<[f64; 4]> = Vec::with_capacity(2);
+/// let mut filled = false;
+/// batch::inverse(&q, Uninit::new(&mut v.spare_capacity_mut()[..2], &mut filled))?;
+/// assert!(filled);
+/// // SAFETY: `filled`: both slots were written
+/// unsafe { v.set_len(2) };
+/// assert_eq!(v, [[0.0, -1.0, 0.0, 0.0], [0.0, 0.0, -1.0, 0.0]]);
+/// # Ok::<(), quatkit::Error>(())
+/// ```
+#[derive(Debug)]
+pub struct Uninit<'a, O> {
+    slots: &'a mut [MaybeUninit<O>],
+    filled: &'a mut bool,
+}
+
+impl<'a, O> Uninit<'a, O> {
+    /// `slots` to fill; `*filled` is `false` until a write method has written all of them.
+    pub fn new(slots: &'a mut [MaybeUninit<O>], filled: &'a mut bool) -> Self {
+        *filled = false;
+        Uninit { slots, filled }
+    }
+}
+
+impl<O: Send> Output<O> for Uninit<'_, O> {
+    fn len(&self) -> usize {
+        self.slots.len()
+    }
+
+    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+        self.write_each_with_from(PARALLEL_THRESHOLD, init, f)
+    }
+
+    fn write_each_with_from<S>(self, parallel_from: usize, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+        let run = |base: usize, chunk: &mut [MaybeUninit<O>]| {
+            let mut state = init();
+            chunk.iter_mut().enumerate().for_each(|(j, o)| {
+                o.write(f(&mut state, base + j));
+            });
+        };
+        let chunk = run_length(parallel_from);
+        if self.slots.len() < parallel_from {
+            run(0, self.slots);
+        } else {
+            self.slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
+        }
+        *self.filled = true;
+        Ok(())
+    }
+
+    fn write_blocks_with_from<S>(
+        self,
+        parallel_from: usize,
+        init: impl Fn() -> S + Sync + Send,
+        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+    ) -> Result<(), Error>
+    where
+        O: Copy + Default,
+    {
+        // each run of work fills a stack block at a time and copies it into its slots
+        let run = |base: usize, chunk: &mut [MaybeUninit<O>]| {
+            let mut state = init();
+            let mut buf = [O::default(); BLOCK];
+            for (b, slots) in chunk.chunks_mut(BLOCK).enumerate() {
+                let part = &mut buf[..slots.len()];
+                fill(&mut state, base + b * BLOCK, part);
+                slots.iter_mut().zip(part.iter()).for_each(|(o, v)| {
+                    o.write(*v);
+                });
+            }
+        };
+        let chunk = run_length(parallel_from);
+        if self.slots.len() < parallel_from {
+            run(0, self.slots);
+        } else {
+            self.slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
+        }
+        *self.filled = true;
         Ok(())
     }
 }
