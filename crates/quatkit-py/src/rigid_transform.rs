@@ -506,6 +506,58 @@ impl PyRigidTransform {
             r.data.view(py)?.repr()?
         ))
     }
+
+    /// concatenate(transforms) -> RigidTransform
+    ///
+    /// Joins transforms along the first axis (a single transform counts as shape ``(1,)``);
+    /// the other axes must agree, and so must the dtypes. ``TypeError`` for an item that is
+    /// not a ``RigidTransform``, ``ValueError`` for none or mismatched shapes (naming the item).
+    #[staticmethod]
+    fn concatenate(transforms: &Bound<'_, PyAny>) -> PyResult<Self> {
+        const CTX: &str = "RigidTransform.concatenate";
+        let items: Vec<Bound<'_, PyAny>> = transforms.try_iter()?.collect::<PyResult<_>>()?;
+        let parts: Vec<&Transforms> = items.iter().enumerate().map(|(i, t)| transform_data(t, &format!("{CTX}: transforms[{i}]"))).collect::<PyResult<_>>()?;
+        Ok(PyRigidTransform { data: concatenate_data(CTX, "transforms", &parts)? })
+    }
+}
+
+/// The elements of `parts` joined along their first axis (a single element counts as shape
+/// `(1,)`): the axes after the first must agree, and so must the precisions. `kind` names the
+/// items in errors (`"transforms[2] has shape …"`).
+fn concatenate_data<const N: usize>(ctx: &str, kind: &str, parts: &[&Data<N>]) -> PyResult<Data<N>> {
+    use quatkit::batch::shape::format_shape;
+    let Some(first) = parts.first() else {
+        return Err(PyValueError::new_err(format!("{ctx}: need at least one of the {kind}")));
+    };
+    let rest = |s: &[usize]| -> Vec<usize> { s.get(1..).map(<[usize]>::to_vec).unwrap_or_default() };
+    let tail = rest(first.shape());
+    let mut n0 = 0usize;
+    for (i, p) in parts.iter().enumerate() {
+        if p.dtype_name() != first.dtype_name() {
+            return Err(crate::errors::mixed_precision(ctx, kind, first.dtype_name(), p.dtype_name()));
+        }
+        if rest(p.shape()) != tail {
+            return Err(PyValueError::new_err(format!(
+                "{ctx}: {kind}[{i}] has shape {}, which does not match shape {} on the axes after the first",
+                format_shape(p.shape()),
+                format_shape(first.shape())
+            )));
+        }
+        n0 = n0.checked_add(p.shape().first().copied().unwrap_or(1)).ok_or_else(|| internal("too many elements"))?;
+    }
+    let mut shape = vec![n0];
+    shape.extend(&tail);
+    fn join<T: Elem, const N: usize>(ctx: &str, parts: impl Iterator<Item = Option<&Batch<T, N>>>, shape: &[usize]) -> PyResult<Batch<T, N>> {
+        let mut v = vec_with_capacity(ctx, crate::errors::count(ctx, shape)?)?;
+        for p in parts {
+            v.extend_from_slice(p.ok_or_else(|| internal("precision checked above"))?.items());
+        }
+        Batch::new(v, shape)
+    }
+    Ok(match first {
+        Data::F64(_) => Data::F64(join(ctx, parts.iter().map(|p| if let Data::F64(b) = p { Some(b) } else { None }), &shape)?),
+        Data::F32(_) => Data::F32(join(ctx, parts.iter().map(|p| if let Data::F32(b) = p { Some(b) } else { None }), &shape)?),
+    })
 }
 
 impl PyRigidTransform {

@@ -6,9 +6,11 @@
 //! | [`wahba`] | the rotation that best maps one set of vectors onto another (Wahba's problem) |
 //! | [`mean`] | the chordal L2 mean of rotations (Markley et al. 2007), and its accumulator for sums in parts |
 //! | [`constrained`] | Wahba's problem with one pair aligned exactly (an infinite weight) |
+//! | `double_double` | (crate-private) ~106-bit sums and products for [`wahba`]'s Newton polish |
 //! | [`sensitivity`] | the sensitivity matrix of Wahba's solution (Markley 1993) |
 
 pub mod constrained;
+pub(crate) mod double_double;
 pub mod mean;
 pub mod sensitivity;
 pub mod two_vectors;

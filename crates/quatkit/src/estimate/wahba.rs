@@ -5,10 +5,22 @@
 //! Attitude Determination and Control*, §5.5): the loss is `Σ wᵢ(|aᵢ|² + |bᵢ|²) − 2 tr(Rᵀ B)`
 //! with `B = Σ wᵢ aᵢ bᵢᵀ`, and `tr(R(q)ᵀ B) = qᵀ K q` for Davenport's symmetric 4×4 `K`, so the
 //! optimum is the top eigenvector of `K` — always a proper rotation (det +1), mirrored data
-//! included, and exact for 180° rotations (no Cayley/Gibbs singularity). Two Gauss–Newton
-//! steps on the loss then polish it to the accuracy the data allow (the eigenvector alone
-//! loses digits as `λ1 − λ2` shrinks, for nearly collinear vectors).
+//! included, and exact for 180° rotations (no Cayley/Gibbs singularity).
+//!
+//! The eigenvector is accurate to `ε‖K‖/(λ1 − λ2)`: digits are lost for nearly collinear
+//! vectors, and above all at extreme weight ratios, where `‖K‖` follows the heavy pairs and
+//! the gap the light ones (weights `[10¹⁰, 1]`: ~10⁻⁶ rad). Forming `B` in `f64` already
+//! rounds the light pairs' share away there, so no `f64` method on `B` (SVD included) can do
+//! better. quatkit therefore accumulates `B` in double-double ([`super::double_double`],
+//! ~106 bits) and polishes the eigenvector by Newton's method on `f(R) = tr(Rᵀ B)` over
+//! `R ← Exp(δ) R`: with `S = B Rᵀ`, the gradient is `g = vee(Sᵀ − S)` (`Σ wᵢ cᵢ × aᵢ`,
+//! `cᵢ = R bᵢ`) and the Hessian `M = sym(S) − tr(S) I`, both exact for the `f64` matrix of `R`
+//! and solved in double-double. The polish converges quadratically and stops when the Newton
+//! decrement `g·δ` stops falling; the result is as accurate as `f64` can hold (~1e-16 rad)
+//! at weight ratios up to ~10¹³, where the `f64` eigen-solver can still separate `λ1` from
+//! `λ2` to start it.
 
+use super::double_double::{solve3, Dd};
 use crate::error::{check_finite_element, Error, Num};
 use crate::linalg::{davenport_matrix, top_eigenvector};
 use crate::quaternion::Quaternion;
@@ -71,24 +83,25 @@ impl<T: Real> Rotation<T> {
         let r = if used.len() == 1 {
             Rotation::from_two_vectors(b[used[0]], a[used[0]])?
         } else {
-            // B = Σ w a bᵀ: a and b each scaled to unit exponent where needed (R does not change)
+            // B = Σ w a bᵀ: a and b each scaled to unit exponent where needed (R does not
+            // change), summed in double-double
             let (sa, sb) = (if far(ea) { -ea } else { 0 }, if far(eb) { -eb } else { 0 });
-            let mut m = [[0.0f64; 3]; 3];
+            let mut bdd = [[Dd::default(); 3]; 3];
             for &n in &used {
                 let w = weight(n);
                 let (x, y) = (a64[n].map(|c| ldexp(c, sa)), b64[n].map(|c| ldexp(c, sb)));
                 for i in 0..3 {
+                    let wx = Dd::product(w, x[i]);
                     for j in 0..3 {
-                        m[i][j] += w * x[i] * y[j];
+                        bdd[i][j] = bdd[i][j] + wx * y[j];
                     }
                 }
             }
+            let m = bdd.map(|row| row.map(Dd::to_f64));
             let hint = "the vectors do not determine the rotation (are they all parallel?)";
             let (v, _, _) = top_eigenvector(davenport_matrix(m), WHAT, hint)?;
             let r64 = Rotation::from_quaternion_unchecked(Quaternion::from_array(v).normalize_unchecked());
-            let pairs: Vec<(f64, [f64; 3], [f64; 3])> =
-                used.iter().map(|&n| (weight(n), a64[n].map(|c| ldexp(c, -ev)), b64[n].map(|c| ldexp(c, -ev)))).collect();
-            let q = refine(r64, &pairs).to_array();
+            let q = newton_polish(r64, &bdd).to_array();
             let q = Quaternion::new(T::lit(q[0]), T::lit(q[1]), T::lit(q[2]), T::lit(q[3]));
             Rotation::from_product(q.normalize_unchecked()).canonical()
         };
@@ -109,45 +122,50 @@ impl<T: Real> Rotation<T> {
     }
 }
 
-/// `Σ wᵢ |aᵢ − R bᵢ|²`.
-fn loss(r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> f64 {
-    pairs
-        .iter()
-        .map(|&(w, a, b)| {
-            let d = vec3::add(a, vec3::scale(r.apply_unscaled(b), -1.0));
-            w * vec3::dot(d, d)
-        })
-        .sum()
+/// Newton steps from the iteration limit; quadratic convergence needs three or four.
+const NEWTON_STEPS: usize = 6;
+
+/// The gradient `g` and Hessian `M` of `δ ↦ tr((Exp(δ) R)ᵀ B)` at `δ = 0` (see the module
+/// docs): `S = B Rᵀ`, `g = vee(Sᵀ − S)`, `M = sym(S) − tr(S) I`, in double-double for the
+/// `f64` matrix of `r`.
+fn local_model(r: Rotation<f64>, b: &[[Dd; 3]; 3]) -> ([Dd; 3], [[Dd; 3]; 3]) {
+    let rm = r.to_matrix();
+    // S_ij = Σ_k B_ik R_jk (= Σ w a_i c_j)
+    let s: [[Dd; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| (0..3).fold(Dd::default(), |acc, k| acc + b[i][k] * rm[j][k])));
+    let g = [s[2][1] - s[1][2], s[0][2] - s[2][0], s[1][0] - s[0][1]];
+    let tr = s[0][0] + s[1][1] + s[2][2];
+    let m = std::array::from_fn(|i| std::array::from_fn(|j| (s[i][j] + s[j][i]) * 0.5 - if i == j { tr } else { Dd::default() }));
+    (g, m)
 }
 
-/// Gauss–Newton steps on the loss itself, from the q-method's answer. The eigenvector of `K`
-/// is accurate to `ε‖K‖/(λ1 − λ2)`, which for nearly collinear vectors is well above what the
-/// data determine; a step `R ← Exp(δ) R` with `(Σ wᵢ(|cᵢ|² I − cᵢcᵢᵀ)) δ = Σ wᵢ cᵢ × (aᵢ − cᵢ)`,
-/// `cᵢ = R bᵢ`, works from the residuals and recovers the digits. A step is kept only if it
-/// lowers the loss.
-fn refine(mut r: Rotation<f64>, pairs: &[(f64, [f64; 3], [f64; 3])]) -> Rotation<f64> {
-    use nalgebra::{Matrix3, Vector3};
-    let mut best = loss(r, pairs);
-    for _ in 0..2 {
-        let mut h = Matrix3::<f64>::zeros();
-        let mut g = Vector3::<f64>::zeros();
-        for &(w, a, b) in pairs {
-            let c = r.apply_unscaled(b);
-            let cv = Vector3::from(c);
-            h += (Matrix3::identity() * cv.norm_squared() - cv * cv.transpose()) * w;
-            g += Vector3::from(vec3::cross(c, vec3::add(a, vec3::scale(c, -1.0)))) * w;
-        }
-        let Some(delta) = h.lu().solve(&g) else { break };
-        if !delta.iter().all(|x| x.is_finite()) {
+/// Newton's method for the maximum of `tr(Rᵀ B)` from the q-method's `r`: `δ = −M⁻¹ g`,
+/// `R ← Exp(δ) R`. Each step must be an ascent direction of the model (the Newton decrement
+/// `g·δ = −gᵀM⁻¹g`, computed without cancellation, is not negative) shorter than 1 rad and
+/// than the step before: quadratic convergence shrinks the steps (1e-4, 1e-13, 1e-16 rad at
+/// a 10¹² weight ratio) until they reach the rounding floor of `R`. A step that is not
+/// shorter ends the polish; if it is still well above that floor the model did not hold, and
+/// the step before it is undone too. (The step length, not the decrement, decides: the
+/// decrement weighs a direction by its curvature, so the light pairs' direction — the one the
+/// polish is for — is invisible in it beside the heavy pairs' rounding.)
+fn newton_polish(mut r: Rotation<f64>, b: &[[Dd; 3]; 3]) -> Rotation<f64> {
+    let floor = 64.0 * f64::EPSILON;
+    let (mut before, mut last) = (r, f64::INFINITY);
+    for _ in 0..NEWTON_STEPS {
+        let (g, m) = local_model(r, b);
+        let Some(delta) = solve3(m, g.map(|x| -x)) else { break };
+        let decrement = (0..3).fold(Dd::default(), |s, i| s + g[i] * delta[i]).to_f64();
+        let step = delta.map(Dd::to_f64);
+        let size = vec3::norm(step);
+        if !(decrement >= 0.0 && size < 1.0) || size >= last {
+            if size > floor && last.is_finite() {
+                r = before;
+            }
             break;
         }
-        let step = Rotation::from_rotvec_unchecked([delta[0], delta[1], delta[2]]);
-        let candidate = Rotation::from_quaternion_unchecked(step.quaternion() * r.quaternion()).renormalize();
-        let l = loss(candidate, pairs);
-        if l < best {
-            best = l;
-            r = candidate;
-        } else {
+        (before, last) = (r, size);
+        let turn = Rotation::from_rotvec_unchecked(step);
+        r = Rotation::from_quaternion_unchecked(turn.quaternion() * r.quaternion()).renormalize();
+        if size <= f64::EPSILON {
             break;
         }
     }
@@ -175,6 +193,32 @@ mod tests {
         let m = r.to_matrix();
         assert!((crate::convert::matrix::determinant(m) - 1.0).abs() < 1e-15);
         assert!(rssd > 1.0);
+    }
+
+    #[test]
+    fn extreme_weight_ratios_keep_the_light_pairs_digits() {
+        // Noise-free sets with one pair weighted 10^k: the truth is the optimum for every
+        // weight (up to the rounding of a = R b). The f64 q-method alone is off by
+        // ~ε 10^k (1e-4 rad at 10^12); the double-double Newton polish recovers it.
+        let b = [[0.3, -1.2, 0.5], [1.0, 0.4, -0.7], [-0.2, 0.9, 1.1], [0.8, 0.8, 0.1]];
+        for (case, axis) in [[0.2, -1.0, 2.5], [1.0, 1.0, -0.3], [0.0, 3.0, 0.1]].into_iter().enumerate() {
+            let truth = R::from_rotvec(axis).unwrap();
+            let a = b.map(|v| truth.apply(v));
+            for k in [6, 8, 10, 12] {
+                let mut w = [1.0, 0.5, 2.0, 1.5];
+                w[case] = 10f64.powi(k);
+                let (r, _) = R::align_vectors(&a, &b, Some(&w)).unwrap();
+                assert!(r.angle_to(truth) < 2e-15, "case {case}, 1e{k}: {:e}", r.angle_to(truth));
+            }
+        }
+        // scipy's antiparallel case: primary b = −e₁ onto a slightly turned e₁ at weight
+        // 1e10; the exact constraint differs from the weighted optimum by ~1e-14 rad here
+        let dr = R::from_rotvec([1.3e-4, -0.7e-4, 2.1e-4]).unwrap();
+        let a = [dr.apply([1.0, 0.0, 0.0]), [0.0, 1.0, 0.0]];
+        let b = [[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        let (weighted, _) = R::align_vectors(&a, &b, Some(&[1e10, 1.0])).unwrap();
+        let (exact, _) = R::align_vectors_constrained(&a, &b, None, 0).unwrap();
+        assert!(weighted.angle_to(exact) < 1e-13, "{:e}", weighted.angle_to(exact));
     }
 
     #[test]
