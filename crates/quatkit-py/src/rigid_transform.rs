@@ -547,7 +547,7 @@ fn concatenate_data<const N: usize>(ctx: &str, kind: &str, parts: &[&Data<N>]) -
     }
     let mut shape = vec![n0];
     shape.extend(&tail);
-    fn join<T: Elem, const N: usize>(ctx: &str, parts: impl Iterator<Item = Option<&Batch<T, N>>>, shape: &[usize]) -> PyResult<Batch<T, N>> {
+    fn join<'a, T: Elem, const N: usize>(ctx: &str, parts: impl Iterator<Item = Option<&'a Batch<T, N>>>, shape: &[usize]) -> PyResult<Batch<T, N>> {
         let mut v = vec_with_capacity(ctx, crate::errors::count(ctx, shape)?)?;
         for p in parts {
             v.extend_from_slice(p.ok_or_else(|| internal("precision checked above"))?.items());
