@@ -1,7 +1,8 @@
 """quatkit.compat.scipy vs native quatkit vs scipy, in one run.
 
 For one-object operations (µs per operation) and batches of N = 10⁶ (ms per batch): compose,
-apply, as_matrix, from_matrix, as_quat, inv, as_euler, slerp through ``Slerp``. Prints a
+apply, as_matrix, from_matrix, as_quat, inv, as_euler, slerp through ``Slerp``, and for
+``RigidTransform`` compose, apply, as_matrix and from_exp_coords. Prints a
 Markdown table with "compat / native" (the cost of the compatibility layer; targets: single
 compose ≤ 0.3 µs, apply ≤ 0.5 µs, as_matrix ≤ 0.5 µs, batches within 1.1× of native) and
 "scipy / compat" (the speed-up of switching the import line). Also times ``import
@@ -28,10 +29,11 @@ import quatkit
 from quatkit.compat import scipy as compat
 
 try:
+    from scipy.spatial.transform import RigidTransform as ST
     from scipy.spatial.transform import Rotation as SR
     from scipy.spatial.transform import Slerp as SSlerp
 except ImportError:  # pragma: no cover
-    SR = None
+    SR = ST = None
 
 LIBS = ["native", "compat", "scipy"]
 
@@ -73,6 +75,24 @@ def cases(rng, n: int | None):
         "as_euler": {"native": lambda: r0.as_euler("xyz", suppress_warnings=True), "compat": lambda: c0.as_euler("xyz")},
         "Slerp": {"native": lambda: nk(tq), "compat": lambda: ck(tq)},
     }
+    # rigid transforms: exp coordinates (rotation vector of norm ~1, translation ~1)
+    xi0, xi1 = rng.standard_normal(shape + (6,)), rng.standard_normal(shape + (6,))
+    xi_in = xi0.tolist() if n is None else xi0  # a scipy user's single call passes a list
+    ct0, ct1 = compat.RigidTransform.from_exp_coords(xi0), compat.RigidTransform.from_exp_coords(xi1)
+    t0, t1 = ct0.native, ct1.native
+    out.update({
+        "Tf compose": {"native": lambda: t1 * t0, "compat": lambda: ct1 * ct0},
+        "Tf apply": {"native": lambda: t0.apply(v), "compat": lambda: ct0.apply(v)},
+        "Tf as_matrix": {"native": lambda: t0.as_matrix(), "compat": lambda: ct0.as_matrix()},
+        "Tf from_exp_coords": {"native": lambda: quatkit.RigidTransform.from_exp_coords(xi_in),
+                               "compat": lambda: compat.RigidTransform.from_exp_coords(xi_in)},
+    })
+    if ST is not None:
+        st0, st1 = ST.from_exp_coords(xi0), ST.from_exp_coords(xi1)
+        out["Tf compose"]["scipy"] = lambda: st1 * st0
+        out["Tf apply"]["scipy"] = lambda: st0.apply(v)
+        out["Tf as_matrix"]["scipy"] = lambda: st0.as_matrix()
+        out["Tf from_exp_coords"]["scipy"] = lambda: ST.from_exp_coords(xi_in)
     if SR is not None:
         s0, s1 = SR.from_quat(q0), SR.from_quat(q1)
         sk = SSlerp(times, SR.from_quat(keys_q))
@@ -119,7 +139,7 @@ def main(argv=None) -> int:
                "scipy.spatial.transform": import_time("import scipy.spatial.transform")}
     compat_pulls_scipy = subprocess.run([sys.executable, "-c", "import sys, quatkit.compat.scipy; print('scipy' in sys.modules)"],
                                         capture_output=True, text=True, check=True).stdout.strip()
-    print(table("single rotation", "µs", 1e6, single))
+    print(table("single rotation / transform", "µs", 1e6, single))
     print()
     print(table(f"batches of N = {args.n:,}", "ms", 1e3, batch))
     print()

@@ -1,6 +1,6 @@
 """``scipy.spatial.transform`` on quatkit: change one import line, keep your scipy code.
 
-    from quatkit.compat.scipy import Rotation, Slerp, RotationSpline   # was: from scipy.spatial.transform import ...
+    from quatkit.compat.scipy import Rotation, RigidTransform, Slerp, RotationSpline   # was: from scipy.spatial.transform import ...
 
 The classes have scipy's signatures, defaults and observable behaviour — quaternions scalar
 **last** (``[x, y, z, w]``) unless ``scalar_first=True``, mutable objects (``r[i] = other``),
@@ -8,28 +8,33 @@ The classes have scipy's signatures, defaults and observable behaviour — quate
 non-orthogonal matrices projected onto the nearest rotation, ``reduce``, ``**``,
 ``create_group``, ``align_vectors(..., return_sensitivity=)`` with an infinite weight as an exact
 constraint, ``RotationSpline`` with scipy's end conditions, extrapolation and body-frame rates,
-scipy's exception types, warnings and messages — and they accept scipy's own ``Rotation``
-objects where scipy would. Every number comes from quatkit's Rust core: a compat
-``Rotation`` holds an immutable native ``quatkit.Rotation`` (``r.native``), replaced on
-mutation. Importing this module does not import scipy.
+``RigidTransform`` (``from_matrix``/``from_components``/``from_exp_coords``/``from_dual_quat``
+and their ``as_`` forms, ``apply``, ``*``, ``**``, ``inv``, ``mean``, ``concatenate``, indexing and
+item assignment; dual quaternions scalar last; ``RigidTransform(m, normalize=False,
+copy=False)`` shares the caller's array), scipy's exception types, warnings and messages — and
+they accept scipy's own ``Rotation`` and ``RigidTransform`` objects where scipy would. A
+``Rotation`` composes with a ``RigidTransform`` on either side (as the transform ``(R, 0)``; an
+addition: scipy 1.17 raises ``TypeError`` for ``Rotation * RigidTransform``). Every number
+comes from quatkit's Rust core: a compat ``Rotation`` holds an immutable native
+``quatkit.Rotation`` (``r.native``), a compat ``RigidTransform`` a native
+``quatkit.RigidTransform`` (``tf.native``), replaced on mutation. Importing this module does
+not import scipy.
 
 Where compat differs from scipy on purpose (the deviations of scipy's own test suite, run by
 ``make scipy-suite``; ``DEVIATIONS`` maps each failing test id to its reason):
 
 * **Private attributes.** scipy's backends (``r._backend`` is its Cython or array-API module)
-  do not exist here; ``r._quat`` is provided (scipy's ``[x, y, z, w]`` array, a copy).
+  do not exist here; ``r._quat`` and ``tf._matrix`` are provided (scipy's ``[x, y, z, w]`` and 4×4
+  arrays, copies).
 * **The exact gimbal lock.** scipy declares gimbal lock when the middle Euler angle is within
   about 1e-7 rad of the lock and then loses the angles' accuracy (up to 2e-7 rad, see the README
   accuracy table); quatkit computes every angle by ``atan2`` of exact-to-rounding arguments,
   declares the lock only where it is exact, and warns only there (with scipy's text, a
   ``UserWarning``).
 
-``RigidTransform`` waits for the Python bindings of quatkit's rigid motions (in the Rust core:
-``quatkit::rigid``; not yet bound to Python): the class
-exists but cannot be instantiated yet, and scipy's ``test_rigid_transform.py`` is ``PENDING``.
-
-Native quatkit (``quatkit.Rotation``) keeps quatkit's own conventions: scalar-first
-quaternions, immutable objects, ``GimbalLockWarning``.
+Native quatkit (``quatkit.Rotation``, ``quatkit.RigidTransform``) keeps quatkit's own
+conventions: scalar-first quaternions and dual quaternions, immutable objects,
+``GimbalLockWarning``.
 """
 
 from ._rigid import RigidTransform
@@ -53,15 +58,7 @@ DEVIATIONS: dict[str, str] = {
 
 #: Failures that are quatkit's to fix (not deviations): test id → what is wrong. Reported by
 #: ``tools/scipy_suite.py`` on every run and counted as failures in its figures.
-KNOWN_GAPS: dict[str, str] = {
-    "test_rotation.py::test_align_vectors_antiparallel": (
-        "quatkit's align_vectors at a 1e10:1 weight ratio lands 2.5e-12 from the exact-constraint "
-        "solution (scipy's SVD: 3e-14; the test allows 1e-12): the q-method polish in "
-        "crates/quatkit/src/estimate/wahba.rs loses digits at extreme weight ratios"
-    ),
-}
+KNOWN_GAPS: dict[str, str] = {}
 
 #: Whole scipy test files waiting for a feature of quatkit's core: file → what they wait for.
-PENDING: dict[str, str] = {
-    "test_rigid_transform.py": "RigidTransform wraps quatkit's rigid motions, not bound to Python yet",
-}
+PENDING: dict[str, str] = {}

@@ -168,19 +168,7 @@ class Rotation:
             except ValueError:
                 pass  # not one after all: project it, as below
         elif m.size:
-            det = _core._matrix_determinants(m)  # validation only: scipy refuses det <= 0
-            if type(det) is float:
-                bad = None if det > 0 else 0
-            else:
-                ok = det > 0
-                bad = None if ok.all() else int(np.argmin(ok.reshape(-1)))
-            if bad is not None:
-                i = bad
-                flat = m.reshape(-1, 3, 3)
-                raise ValueError(
-                    "Non-positive determinant (left-handed or null coordinate frame) in "
-                    f"rotation matrix {i}: {flat[i]}."
-                )
+            _check_determinants(m)
         # as scipy: the nearest rotation in the Frobenius norm (exact for rotation matrices)
         return _wrap(_Native.from_matrix(m, orthogonalize=True))
 
@@ -393,7 +381,9 @@ class Rotation:
         elif _is_scipy(other, "Rotation"):
             o = _native(other)
         else:
-            return NotImplemented
+            from ._rigid import _after_rotation  # noqa: PLC0415 (the modules import each other)
+
+            return _after_rotation(self._r, other)  # a RigidTransform, or NotImplemented
         try:
             return _wrap(self._r * o)
         except ValueError:
@@ -447,15 +437,7 @@ class Rotation:
         shape = self._r.shape
         if self._r.size == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
-        if axis is not None:
-            if isinstance(axis, bool) or not (isinstance(axis, (int, np.integer)) or (isinstance(axis, tuple) and all(isinstance(a, (int, np.integer)) for a in axis))):
-                raise ValueError("`axis` must be None, int, or tuple of ints.")
-            axes = axis if isinstance(axis, tuple) else (axis,)
-            nd = max(len(shape), 1)
-            if axes and (min(axes) < -nd or max(axes) > nd - 1):
-                raise ValueError(f"axis {axis} is out of bounds for rotation with shape {shape}.")
-            if isinstance(axis, tuple):
-                axis = tuple(sorted({int(a) % nd for a in axes}))
+        axis = _mean_axis(axis, shape, "rotation")
         if weights is not None:
             w = _floats(weights)
             if np.any(w < 0):
@@ -522,7 +504,7 @@ class Rotation:
             raise TypeError("value must be a Rotation object")
         q = self._r.as_quat()  # a copy, scalar first
         v = _native(value)
-        q[indexer, ...] = (v if v.dtype == q.dtype else v.astype(q.dtype)).as_quat()
+        q[_element_key(indexer)] = (v if v.dtype == q.dtype else v.astype(q.dtype)).as_quat()
         self._r = _from_unit(q)
 
     def __reduce__(self):
@@ -556,6 +538,46 @@ def _broadcastable(a, b) -> bool:
         return True
     except ValueError:
         return False
+
+
+def _element_key(indexer):
+    """An index over the elements of a ``(..., k)`` component array: ``indexer`` followed by
+    ``...`` (the component axis), unless it already holds an ``...``."""
+    key = indexer if isinstance(indexer, tuple) else (indexer,)
+    return key if any(k is Ellipsis for k in key) else key + (Ellipsis,)
+
+
+def _check_determinants(m) -> None:
+    """scipy's refusal of matrices ``(..., 3, 3)`` with ``det <= 0`` (its message, naming the
+    first); the determinants are the core's (validation only)."""
+    det = _core._matrix_determinants(m)
+    if type(det) is float:
+        bad = None if det > 0 else 0
+    else:
+        ok = det > 0
+        bad = None if ok.all() else int(np.argmin(ok.reshape(-1)))
+    if bad is not None:
+        flat = m.reshape(-1, 3, 3)
+        raise ValueError(
+            "Non-positive determinant (left-handed or null coordinate frame) in "
+            f"rotation matrix {bad}: {flat[bad]}."
+        )
+
+
+def _mean_axis(axis, shape, what: str):
+    """scipy's checks of a ``mean`` axis argument (``what``: "rotation" or "transform");
+    returns it with a tuple sorted, deduplicated and made non-negative."""
+    if axis is None:
+        return None
+    if isinstance(axis, bool) or not (
+        isinstance(axis, (int, np.integer)) or (isinstance(axis, tuple) and all(isinstance(a, (int, np.integer)) for a in axis))
+    ):
+        raise ValueError("`axis` must be None, int, or tuple of ints.")
+    axes = axis if isinstance(axis, tuple) else (axis,)
+    nd = max(len(shape), 1)
+    if axes and (min(axes) < -nd or max(axes) > nd - 1):
+        raise ValueError(f"axis {axis} is out of bounds for {what} with shape {shape}.")
+    return tuple(sorted({int(a) % nd for a in axes})) if isinstance(axis, tuple) else axis
 
 
 def _from_quat(quat, scalar_first: bool):
