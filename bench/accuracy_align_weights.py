@@ -13,7 +13,9 @@ eigenvector. Three families:
 * ``exact``: noise-free ``a = R b`` (N = 2 … 6), one weight 10^k, the others 1;
 * ``noisy``: ``a = R b + noise`` (1e-3 … 1e-1), one or two weights 10^k, the others in [0.5, 2].
 
-Prints the worst rotation error (rad) of each family and weight ratio.
+Prints the worst rotation error (rad) of each family and weight ratio, and how many sets a
+library refused ("not unique": from ~10¹⁴ the f64 eigen-solver can no longer separate the
+top two eigenvalues of K that start quatkit's polish).
 """
 
 from __future__ import annotations
@@ -82,7 +84,7 @@ def cases(rng, k: int):
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--ratios", default="4,6,8,10,12,14", help="exponents k of the weight ratios 10^k")
+    ap.add_argument("--ratios", default="4,6,8,10,12,13,14", help="exponents k of the weight ratios 10^k")
     args = ap.parse_args(argv)
     rng = np.random.default_rng(20261215)
     libs = ["quatkit"] + (["scipy"] if SR is not None else [])
@@ -92,14 +94,18 @@ def main(argv=None) -> int:
         worst: dict[str, dict[str, float]] = {}
         for family, a, b, w in cases(rng, k):
             ref = reference(a, b, w)
-            row = worst.setdefault(family, dict.fromkeys(libs, 0.0))
-            q = quatkit.Rotation.align_vectors(a, b, w)[0].as_quat()
-            row["quatkit"] = max(row["quatkit"], angle_to(q, ref))
+            row = worst.setdefault(family, {lib: [0.0, 0] for lib in libs})
+            try:
+                q = quatkit.Rotation.align_vectors(a, b, w)[0].as_quat()
+                row["quatkit"][0] = max(row["quatkit"][0], angle_to(q, ref))
+            except ValueError:
+                row["quatkit"][1] += 1
             if SR is not None:
                 x, y, z, s = SR.align_vectors(a, b, w)[0].as_quat()
-                row["scipy"] = max(row["scipy"], angle_to([s, x, y, z], ref))
+                row["scipy"][0] = max(row["scipy"][0], angle_to([s, x, y, z], ref))
         for family, row in worst.items():
-            print(f"| {family} | 1e{k} | " + " | ".join(f"{row[lib]:.1e}" for lib in libs) + " |")
+            cells = [f"{e:.1e}" + (f" ({n} refused)" if n else "") for e, n in (row[lib] for lib in libs)]
+            print(f"| {family} | 1e{k} | " + " | ".join(cells) + " |")
     return 0
 
 

@@ -88,16 +88,24 @@ def test_gimbal_lock_warning_is_scipys():
     assert Rotation.from_euler("xyz", a).approx_equal(r, atol=1e-15)  # exact angles all the same
 
 
-def test_rigid_transform_is_pending():
-    with pytest.raises(NotImplementedError, match="rigid"):
-        compat.RigidTransform.from_matrix(np.eye(4))
+def test_unknown_operands_are_not_implemented():
     assert Rotation.identity().__mul__(object()) is NotImplemented
+    assert compat.RigidTransform.identity().__mul__(object()) is NotImplemented
+
+
+def test_setitem_with_ellipsis_and_scipys_tuple_index():
+    r = Rotation.identity(shape=(3, 2))
+    r[1] = Rotation.from_rotvec([0, 0, 0.5])
+    r[...] = r  # the whole array
+    r[(0, 2),] = Rotation.from_rotvec([0.25, 0, 0])  # a tuple indexes the first axis, as in scipy
+    assert np.allclose(r.magnitude(), [[0.25, 0.25], [0.5, 0.5], [0.25, 0.25]], atol=1e-15)
 
 
 def test_deviations_are_few_and_documented():
-    assert len(compat.DEVIATIONS) + len(compat.KNOWN_GAPS) <= 0.02 * 541  # scipy 1.17.1's non-pending tests
+    assert len(compat.DEVIATIONS) + len(compat.KNOWN_GAPS) <= 0.02 * 636  # scipy 1.17.1's tests
+    assert not compat.KNOWN_GAPS and not compat.PENDING
     for test_id in compat.DEVIATIONS:
-        assert test_id.split("::")[0] in ("test_rotation.py", "test_rotation_groups.py", "test_rotation_spline.py")
+        assert test_id.split("::")[0] in ("test_rotation.py", "test_rotation_groups.py", "test_rotation_spline.py", "test_rigid_transform.py")
     assert "gimbal lock" in compat.__doc__ and "_backend" in compat.__doc__
 
 

@@ -541,10 +541,9 @@ def _broadcastable(a, b) -> bool:
 
 
 def _element_key(indexer):
-    """An index over the elements of a ``(..., k)`` component array: ``indexer`` followed by
-    ``...`` (the component axis), unless it already holds an ``...``."""
-    key = indexer if isinstance(indexer, tuple) else (indexer,)
-    return key if any(k is Ellipsis for k in key) else key + (Ellipsis,)
+    """scipy's index over the elements of a ``(..., k)`` component array: ``[indexer, ...]``
+    (so a tuple is a fancy index along the first axis, as in scipy), ``[...]`` for ``...``."""
+    return (Ellipsis,) if indexer is Ellipsis else (indexer, Ellipsis)
 
 
 def _check_determinants(m) -> None:
