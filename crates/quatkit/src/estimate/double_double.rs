@@ -142,12 +142,13 @@ pub(crate) fn solve3(mut m: [[Dd; 3]; 3], mut rhs: [Dd; 3]) -> Option<[Dd; 3]> {
         }
         m.swap(k, p);
         rhs.swap(k, p);
+        let (pivot, r) = (m[k], rhs[k]);
         for i in k + 1..3 {
-            let f = m[i][k] / m[k][k];
-            for j in k..3 {
-                m[i][j] = m[i][j] - f * m[k][j];
+            let f = m[i][k] / pivot[k];
+            for (e, p) in m[i].iter_mut().zip(pivot).skip(k) {
+                *e = *e - f * p;
             }
-            rhs[i] = rhs[i] - f * rhs[k];
+            rhs[i] = rhs[i] - f * r;
         }
     }
     let mut x = [Dd::default(); 3];

@@ -185,9 +185,10 @@ class RigidTransform:
 
     @staticmethod
     def from_exp_coords(exp_coords) -> RigidTransform:
-        if type(exp_coords) is list and len(exp_coords) == 6 and all(type(x) is float for x in exp_coords):
-            return _wrap(_Native.from_exp_coords(exp_coords))  # the single-call fast path
-        return _wrap(_Native.from_exp_coords(_rows(exp_coords, 6, "exp_coords")))
+        try:  # the core takes lists and float arrays as they are (one list of 6 floats: its fast path)
+            return _wrap(_Native.from_exp_coords(exp_coords))
+        except (ValueError, TypeError):  # scipy's message for a wrong shape, its promotion otherwise
+            return _wrap(_Native.from_exp_coords(_rows(exp_coords, 6, "exp_coords")))
 
     @staticmethod
     def from_dual_quat(dual_quat, *, scalar_first: bool = False) -> RigidTransform:
