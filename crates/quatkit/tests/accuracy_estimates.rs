@@ -100,7 +100,7 @@ fn vec_list(v: &serde_json::Value) -> Vec<[f64; 3]> {
 #[test]
 fn wahba_and_mean() {
     // The q-method alone is accurate to ε‖K‖/(λ1 − λ2), 3e-14 on the nearly collinear sets
-    // here; the Gauss–Newton polish on the residuals brings every set to rounding level.
+    // here; the Newton polish (B in double-double) brings every set to rounding level.
     let mut q_err = Worst::new("align_vectors rotation, all 300 sets", "rad");
     let mut q_spread = Worst::new("align_vectors rotation, noise-free N >= 3", "rad");
     let mut rssd_err = Worst::new("align_vectors rssd, |rssd - ref| / sqrt(sum w |b|^2)", "rel");
@@ -123,8 +123,8 @@ fn wahba_and_mean() {
         let m = Rotation::mean(&rs, w.as_deref()).unwrap();
         m_err.see(rotation_error(m.to_array(), arr::<4>(&c["q"]), arr::<4>(&c["q_lo"])), || format!("case {i}"));
     }
-    q_err.check(5e-15);
-    q_spread.check(2e-15);
+    q_err.check(1e-15);
+    q_spread.check(1e-15);
     rssd_err.check(2e-15);
     m_err.check(2e-15); // ε‖M‖/(λ1 − λ2) grows with the spread of the inputs
 }
