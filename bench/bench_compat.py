@@ -5,7 +5,8 @@ apply, as_matrix, from_matrix, as_quat, inv, as_euler, slerp through ``Slerp``, 
 ``RigidTransform`` compose, apply, as_matrix and from_exp_coords. Prints a
 Markdown table with "compat / native" (the cost of the compatibility layer; targets: single
 compose ≤ 0.3 µs, apply ≤ 0.5 µs, as_matrix ≤ 0.5 µs, batches within 1.1× of native) and
-"scipy / compat" (the speed-up of switching the import line). Also times ``import
+"scipy / compat" (the speed-up of switching the import line); each figure is the minimum
+of 7 rounds that time the libraries in turn. Also times ``import
 quatkit.compat.scipy`` and ``import scipy.spatial.transform`` in fresh interpreters.
 
     .venv/bin/python bench/bench_compat.py [--quick] [-n N]
@@ -38,9 +39,18 @@ except ImportError:  # pragma: no cover
 LIBS = ["native", "compat", "scipy"]
 
 
-def best_time(fn, number: int, repeat: int) -> float:
-    fn()
-    return min(timeit.repeat(fn, number=number, repeat=repeat)) / number
+def best_times(fns: dict, number, repeat: int) -> dict:
+    """Seconds per call of each function: the minimum over ``repeat`` rounds, each round timing
+    every library once in turn (interleaved, so that a change of the machine's load hits all of
+    them alike). ``number`` is the calls per timing, an int or a function of ``fn``."""
+    counts = {lib: number(fn) if callable(number) else number for lib, fn in fns.items()}
+    best = dict.fromkeys(fns, float("inf"))
+    for fn in fns.values():
+        fn()
+    for _ in range(repeat):
+        for lib, fn in fns.items():
+            best[lib] = min(best[lib], timeit.timeit(fn, number=counts[lib]) / counts[lib])
+    return best
 
 
 def auto_number(fn, target: float) -> int:
@@ -131,10 +141,9 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     repeat = 3 if args.quick else 7
     rng = np.random.default_rng(2026)
-    single = {op: {lib: best_time(fn, auto_number(fn, 0.05 if args.quick else 0.2), repeat) for lib, fn in libs.items()}
-              for op, libs in cases(rng, None).items()}
-    batch = {op: {lib: best_time(fn, 1 if args.quick else 3, repeat) for lib, fn in libs.items()}
-             for op, libs in cases(rng, args.n).items()}
+    target = 0.05 if args.quick else 0.2
+    single = {op: best_times(libs, lambda fn: auto_number(fn, target / repeat * 3), repeat) for op, libs in cases(rng, None).items()}
+    batch = {op: best_times(libs, 1 if args.quick else 3, repeat) for op, libs in cases(rng, args.n).items()}
     imports = {"quatkit.compat.scipy": import_time("import quatkit.compat.scipy"),
                "scipy.spatial.transform": import_time("import scipy.spatial.transform")}
     compat_pulls_scipy = subprocess.run([sys.executable, "-c", "import sys, quatkit.compat.scipy; print('scipy' in sys.modules)"],
