@@ -122,7 +122,7 @@ impl<T: Real> Rotation<T> {
     }
 }
 
-/// Newton steps from the iteration limit; quadratic convergence needs three or four.
+/// The most Newton steps taken (quadratic convergence needs three or four).
 const NEWTON_STEPS: usize = 6;
 
 /// The gradient `g` and Hessian `M` of `δ ↦ tr((Exp(δ) R)ᵀ B)` at `δ = 0` (see the module
