@@ -1,10 +1,12 @@
 """quatkit.compat.scipy vs native quatkit vs scipy, in one run.
 
 For one-object operations (µs per operation) and batches of N = 10⁶ (ms per batch): compose,
-apply, as_matrix, from_matrix, as_quat, inv, as_euler, slerp through ``Slerp``. Prints a
+apply, as_matrix, from_matrix, as_quat, inv, as_euler, slerp through ``Slerp``, and for
+``RigidTransform`` compose, apply, as_matrix and from_exp_coords. Prints a
 Markdown table with "compat / native" (the cost of the compatibility layer; targets: single
 compose ≤ 0.3 µs, apply ≤ 0.5 µs, as_matrix ≤ 0.5 µs, batches within 1.1× of native) and
-"scipy / compat" (the speed-up of switching the import line). Also times ``import
+"scipy / compat" (the speed-up of switching the import line); each figure is the minimum
+of 7 rounds that time the libraries in turn. Also times ``import
 quatkit.compat.scipy`` and ``import scipy.spatial.transform`` in fresh interpreters.
 
     .venv/bin/python bench/bench_compat.py [--quick] [-n N]
@@ -28,17 +30,27 @@ import quatkit
 from quatkit.compat import scipy as compat
 
 try:
+    from scipy.spatial.transform import RigidTransform as ST
     from scipy.spatial.transform import Rotation as SR
     from scipy.spatial.transform import Slerp as SSlerp
 except ImportError:  # pragma: no cover
-    SR = None
+    SR = ST = None
 
 LIBS = ["native", "compat", "scipy"]
 
 
-def best_time(fn, number: int, repeat: int) -> float:
-    fn()
-    return min(timeit.repeat(fn, number=number, repeat=repeat)) / number
+def best_times(fns: dict, number, repeat: int) -> dict:
+    """Seconds per call of each function: the minimum over ``repeat`` rounds, each round timing
+    every library once in turn (interleaved, so that a change of the machine's load hits all of
+    them alike). ``number`` is the calls per timing, an int or a function of ``fn``."""
+    counts = {lib: number(fn) if callable(number) else number for lib, fn in fns.items()}
+    best = dict.fromkeys(fns, float("inf"))
+    for fn in fns.values():
+        fn()
+    for _ in range(repeat):
+        for lib, fn in fns.items():
+            best[lib] = min(best[lib], timeit.timeit(fn, number=counts[lib]) / counts[lib])
+    return best
 
 
 def auto_number(fn, target: float) -> int:
@@ -73,6 +85,24 @@ def cases(rng, n: int | None):
         "as_euler": {"native": lambda: r0.as_euler("xyz", suppress_warnings=True), "compat": lambda: c0.as_euler("xyz")},
         "Slerp": {"native": lambda: nk(tq), "compat": lambda: ck(tq)},
     }
+    # rigid transforms: exp coordinates (rotation vector of norm ~1, translation ~1)
+    xi0, xi1 = rng.standard_normal(shape + (6,)), rng.standard_normal(shape + (6,))
+    xi_in = xi0.tolist() if n is None else xi0  # a scipy user's single call passes a list
+    ct0, ct1 = compat.RigidTransform.from_exp_coords(xi0), compat.RigidTransform.from_exp_coords(xi1)
+    t0, t1 = ct0.native, ct1.native
+    out.update({
+        "Tf compose": {"native": lambda: t1 * t0, "compat": lambda: ct1 * ct0},
+        "Tf apply": {"native": lambda: t0.apply(v), "compat": lambda: ct0.apply(v)},
+        "Tf as_matrix": {"native": lambda: t0.as_matrix(), "compat": lambda: ct0.as_matrix()},
+        "Tf from_exp_coords": {"native": lambda: quatkit.RigidTransform.from_exp_coords(xi_in),
+                               "compat": lambda: compat.RigidTransform.from_exp_coords(xi_in)},
+    })
+    if ST is not None:
+        st0, st1 = ST.from_exp_coords(xi0), ST.from_exp_coords(xi1)
+        out["Tf compose"]["scipy"] = lambda: st1 * st0
+        out["Tf apply"]["scipy"] = lambda: st0.apply(v)
+        out["Tf as_matrix"]["scipy"] = lambda: st0.as_matrix()
+        out["Tf from_exp_coords"]["scipy"] = lambda: ST.from_exp_coords(xi_in)
     if SR is not None:
         s0, s1 = SR.from_quat(q0), SR.from_quat(q1)
         sk = SSlerp(times, SR.from_quat(keys_q))
@@ -111,15 +141,14 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     repeat = 3 if args.quick else 7
     rng = np.random.default_rng(2026)
-    single = {op: {lib: best_time(fn, auto_number(fn, 0.05 if args.quick else 0.2), repeat) for lib, fn in libs.items()}
-              for op, libs in cases(rng, None).items()}
-    batch = {op: {lib: best_time(fn, 1 if args.quick else 3, repeat) for lib, fn in libs.items()}
-             for op, libs in cases(rng, args.n).items()}
+    target = 0.05 if args.quick else 0.2
+    single = {op: best_times(libs, lambda fn: auto_number(fn, target / repeat * 3), repeat) for op, libs in cases(rng, None).items()}
+    batch = {op: best_times(libs, 1 if args.quick else 3, repeat) for op, libs in cases(rng, args.n).items()}
     imports = {"quatkit.compat.scipy": import_time("import quatkit.compat.scipy"),
                "scipy.spatial.transform": import_time("import scipy.spatial.transform")}
     compat_pulls_scipy = subprocess.run([sys.executable, "-c", "import sys, quatkit.compat.scipy; print('scipy' in sys.modules)"],
                                         capture_output=True, text=True, check=True).stdout.strip()
-    print(table("single rotation", "µs", 1e6, single))
+    print(table("single rotation / transform", "µs", 1e6, single))
     print()
     print(table(f"batches of N = {args.n:,}", "ms", 1e3, batch))
     print()
