@@ -115,13 +115,16 @@ docs: build
 demo: build
 	$(VPY) -m quatkit demo
 
-# Benchmarks: installs the comparison libraries into the venv if missing.
+# Benchmarks: installs the comparison libraries into the venv if missing; rewrites README's
+# performance section from the results (bench/readme_table.py).
 bench: build
 	$(VPY) -c "import quaternion, quaternionic" 2>/dev/null || $(PIP) install "numpy-quaternion>=2023.0" "quaternionic>=1.0"
 	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(VPY) bench/bench_python.py
 	$(VPY) -c "import pytransform3d" 2>/dev/null || $(PIP) install "pytransform3d>=3.6"
 	$(VPY) -c "import dqrobotics" 2>/dev/null || $(PIP) install dqrobotics || echo "dqrobotics: no wheel for this Python, measured without it"
 	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(VPY) bench/bench_rigid.py
+	cargo bench -p quatkit --bench core --quiet -- --noplot
+	$(VPY) bench/readme_table.py
 
 # Orientation files and Dask at scale (10^7-row Parquet, 10^6-row CSV, a 32 GB Zarr store: needs
 # ~40 GB of free disk and ~30 min here); not part of `make test`. Figures in bench/README.md.

@@ -127,6 +127,8 @@ def batch_cases(rng, n):
     t = rng.uniform(0, 1, n)
     r0, r1 = Rotation.from_quat(q0), Rotation.from_quat(q1)
     m = r0.as_matrix()
+    rv = r0.as_rotvec()
+    eu = r0.as_euler("ZYX")
     cases = {
         "compose": {"quatkit": lambda: r1 * r0},
         "apply": {"quatkit": lambda: r0.apply(v)},
@@ -134,6 +136,15 @@ def batch_cases(rng, n):
         "from matrix": {"quatkit": lambda: Rotation.from_matrix(m)},
         "slerp": {"quatkit": lambda: quatkit.slerp(r0, r1, t)},
         "random": {"quatkit": lambda: Rotation.random(n, rng=7)},
+        "inv": {"quatkit": lambda: r0.inv()},
+        "from_quat": {"quatkit": lambda: Rotation.from_quat(q0)},
+        "magnitude": {"quatkit": lambda: r0.magnitude()},
+        "as_rotvec": {"quatkit": lambda: r0.as_rotvec()},
+        "from_rotvec": {"quatkit": lambda: Rotation.from_rotvec(rv)},
+        "as_euler ZYX": {"quatkit": lambda: r0.as_euler("ZYX")},
+        "from_euler ZYX": {"quatkit": lambda: Rotation.from_euler("ZYX", eu)},
+        "mean": {"quatkit": lambda: r0.mean()},
+        "distance": {"quatkit": lambda: r0.distance(r1)},
     }
     checks = []
     if SR is not None:
@@ -147,6 +158,16 @@ def batch_cases(rng, n):
         cases["from matrix"]["scipy"] = lambda: SR.from_matrix(m)
         cases["slerp"]["scipy"] = lambda: key(tq)
         cases["random"]["scipy"] = lambda: SR.random(n, rng=7)
+        q0_xyzw = xyzw(q0)
+        cases["inv"]["scipy"] = lambda: s0.inv()
+        cases["from_quat"]["scipy"] = lambda: SR.from_quat(q0_xyzw)
+        cases["magnitude"]["scipy"] = lambda: s0.magnitude()
+        cases["as_rotvec"]["scipy"] = lambda: s0.as_rotvec()
+        cases["from_rotvec"]["scipy"] = lambda: SR.from_rotvec(rv)
+        cases["as_euler ZYX"]["scipy"] = lambda: s0.as_euler("ZYX")
+        cases["from_euler ZYX"]["scipy"] = lambda: SR.from_euler("ZYX", eu)
+        cases["mean"]["scipy"] = lambda: s0.mean()
+        cases["distance"]["scipy"] = lambda: (s0.inv() * s1).magnitude()
         checks.append(("scipy compose", np.abs((r1 * r0).as_matrix()[:1000] - (s1 * s0).as_matrix()[:1000]).max()))
         checks.append(("scipy apply", np.abs(r0.apply(v) - s0.apply(v)).max()))
     if nq is not None:
@@ -207,11 +228,16 @@ def main(argv=None) -> int:
             single[op][lib] = best_time(fn, auto_number(fn, 0.05 if args.quick else 0.2), repeat)
     cases, checks = batch_cases(rng, args.n)
     batch = {}
+    number = 1 if args.quick else 3
+    # the memory-traffic reference: np.add of two (N, 4) float64 arrays (read 64, write 32
+    # bytes per row, as compose), timed before and after the batches (the better of the two)
+    x, y = rng.standard_normal((args.n, 4)), rng.standard_normal((args.n, 4))
+    reference = best_time(lambda: np.add(x, y), number, repeat)
     for op, libs in cases.items():
         batch[op] = {}
         for lib, fn in libs.items():
-            number = 1 if args.quick else 3
             batch[op][lib] = best_time(fn, number, repeat)
+    reference = min(reference, best_time(lambda: np.add(x, y), number, repeat))
 
     versions = {"python": platform.python_version(), "numpy": np.__version__, "quatkit": quatkit.__version__}
     if SR is not None:
@@ -224,12 +250,14 @@ def main(argv=None) -> int:
     print(table("One object (µs per operation)", "µs", 1e6, single))
     print()
     print(table(f"Batch of N = {args.n:,} (ms per batch)", "ms", 1e3, batch))
+    print(f"\nnp.add of two ({args.n:,}, 4) float64 arrays: {reference * 1e3:.3g} ms; quatkit's batches in np.adds: "
+          + ", ".join(f"{op} {r['quatkit'] / reference:.2f}×" for op, r in batch.items()))
     print()
     print("Same results (max abs difference vs quatkit): " + ", ".join(f"{name} {d:.1e}" for name, d in checks))
     out = pathlib.Path(__file__).resolve().parent / "results"
     out.mkdir(exist_ok=True)
     with open(out / "python.json", "w") as f:
-        json.dump({"versions": versions, "n": args.n, "single_s": single, "batch_s": batch}, f, indent=1)
+        json.dump({"versions": versions, "n": args.n, "single_s": single, "batch_s": batch, "reference_s": {"np.add": reference}}, f, indent=1)
     bad = [name for name, d in checks if not d < 1e-12]
     if bad:
         print("WARNING: results differ for " + ", ".join(bad), file=sys.stderr)

@@ -101,3 +101,23 @@ def test_round_trip_through_scipy(pair):
     assert one.single
     with pytest.raises(TypeError, match="scipy"):
         Rotation.from_scipy(np.eye(3))
+
+
+def test_rigid_transforms_round_trip_through_scipy():
+    ours = quatkit.RigidTransform.random((3, 2), rng=4, translation_scale=5.0)
+    theirs = ours.to_scipy()
+    assert isinstance(theirs, sp.RigidTransform)
+    # the same transforms: matrices agree, and scipy applies them as quatkit does
+    np.testing.assert_allclose(theirs.as_matrix(), ours.as_matrix(), atol=1e-14)
+    flat = ours.reshape(6)
+    p = np.random.default_rng(2).normal(size=(6, 3))
+    np.testing.assert_allclose(flat.to_scipy().apply(p), flat.apply(p), atol=1e-13)
+    # back through the components: translations exactly, quaternions to rounding (up to q = -q)
+    back = quatkit.RigidTransform.from_scipy(theirs)
+    assert back.shape == ours.shape
+    np.testing.assert_array_equal(back.translation, ours.translation)
+    assert np.all(back.rotation.distance(ours.rotation) < 1e-15)
+    one = quatkit.RigidTransform.random(rng=1).to_scipy()
+    assert one.single
+    with pytest.raises(TypeError, match="RigidTransform.from_scipy: expected a scipy.spatial.transform.RigidTransform"):
+        quatkit.RigidTransform.from_scipy(np.eye(4))

@@ -15,7 +15,7 @@ use crate::rotation::{optional_shape, reals_arg, rotation_data, seed_from, PyRot
 use crate::storage::{Batch, Data, Elem, Transforms};
 use crate::{array_methods, both_precisions, dispatch, dispatch_floats};
 use numpy::PyArray1;
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyImportError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use quatkit::batch::kernel::map1;
@@ -518,6 +518,39 @@ impl PyRigidTransform {
         let items: Vec<Bound<'_, PyAny>> = transforms.try_iter()?.collect::<PyResult<_>>()?;
         let parts: Vec<&Transforms> = items.iter().enumerate().map(|(i, t)| transform_data(t, &format!("{CTX}: transforms[{i}]"))).collect::<PyResult<_>>()?;
         Ok(PyRigidTransform { data: concatenate_data(CTX, "transforms", &parts)? })
+    }
+
+    /// from_scipy(tf) -> RigidTransform
+    ///
+    /// From a ``scipy.spatial.transform.RigidTransform`` (scipy ≥ 1.16), through its components
+    /// — the translations and scipy's unit quaternions — so nothing is re-orthogonalised
+    /// (both libraries: active transforms ``p' = R p + t``, the same composition order).
+    #[staticmethod]
+    fn from_scipy(py: Python<'_>, tf: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let parts = tf.call_method0("as_components").map_err(|e| {
+            PyTypeError::new_err(format!(
+                "RigidTransform.from_scipy: expected a scipy.spatial.transform.RigidTransform, got {} (calling its as_components() failed: {})",
+                crate::input::name_of(tf),
+                e.value(py)
+            ))
+        })?;
+        let (translation, rotation): (Bound<'_, PyAny>, Bound<'_, PyAny>) = parts.extract().map_err(|_| {
+            PyTypeError::new_err("RigidTransform.from_scipy: as_components() did not return (translation, rotation)")
+        })?;
+        let rotation = py.get_type::<PyRotation>().call_method1("from_scipy", (rotation,))?;
+        Self::from_components(py, &translation, &rotation)
+    }
+
+    /// to_scipy() -> scipy.spatial.transform.RigidTransform
+    ///
+    /// The same transforms as a scipy ``RigidTransform`` (scipy ≥ 1.16, which quatkit does not
+    /// depend on), built from the components.
+    fn to_scipy<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        const NEEDS: &str = "RigidTransform.to_scipy needs scipy >= 1.16 (its RigidTransform), which quatkit does not depend on: pip install scipy";
+        let module = py.import("scipy.spatial.transform").map_err(|_| PyImportError::new_err(NEEDS))?;
+        let class = module.getattr("RigidTransform").map_err(|_| PyImportError::new_err(NEEDS))?;
+        let rotation = Bound::new(py, self.rotation(py)?)?.call_method0("to_scipy")?;
+        class.call_method1("from_components", (self.translation(py)?, rotation))
     }
 }
 
