@@ -254,16 +254,18 @@ pub fn nlerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: impl Output<[T
 /// # Errors
 /// [`Error::OutOfMemory`] if `out` is an [`Append`] whose buffer cannot be allocated.
 pub fn random<T: Real>(out: impl Output<[T; 4]>, seed: u64) -> Result<(), Error> {
-    random_streams(out, seed, |rng| Rotation::<T>::random(rng).to_array())
+    random_streams(out, seed, |rng, block| block.iter_mut().for_each(|o| *o = Rotation::<T>::random(rng).to_array()))
 }
 
-/// Fills `out` with `draw`s, element `i` being draw `i mod 4096` of stream `i / 4096` of a
-/// PCG-64 generator seeded by `(seed, stream)` (see [`random`]); `draw` must consume the same
-/// amount of the generator's output whatever it draws, so that replays land on the same draw.
+/// Fills `out` with draws, element `i` being draw `i mod 4096` of stream `i / 4096` of a
+/// PCG-64 generator seeded by `(seed, stream)` (see [`random`]). `draws(rng, out)` writes
+/// `out.len()` consecutive draws (the loop lives in the caller's function, so that the
+/// generator stays in registers across the draws); a run of work that starts inside a stream
+/// replays its first draws into a scratch block.
 pub(crate) fn random_streams<O: Send + Copy + Default>(
     out: impl Output<O>,
     seed: u64,
-    draw: impl Fn(&mut rand_pcg::Pcg64Mcg) -> O + Sync + Send,
+    draws: impl Fn(&mut rand_pcg::Pcg64Mcg, &mut [O]) + Sync + Send,
 ) -> Result<(), Error> {
     const STREAM: usize = 4096;
     type Pcg = rand_pcg::Pcg64Mcg;
@@ -280,13 +282,15 @@ pub(crate) fn random_streams<O: Send + Copy + Default>(
                 let len = (STREAM - i % STREAM).min(block.len() - done);
                 if i != *next || i % STREAM == 0 {
                     *rng = stream(i / STREAM);
-                    (0..i % STREAM).for_each(|_| {
-                        draw(rng);
-                    });
+                    let mut scratch = [O::default(); output::BLOCK];
+                    let mut skip = i % STREAM;
+                    while skip > 0 {
+                        let k = skip.min(output::BLOCK);
+                        draws(rng, &mut scratch[..k]);
+                        skip -= k;
+                    }
                 }
-                let mut local = rng.clone(); // in registers for the loop
-                block[done..done + len].iter_mut().for_each(|o| *o = draw(&mut local));
-                *rng = local;
+                draws(rng, &mut block[done..done + len]);
                 done += len;
                 *next = start + done;
             }

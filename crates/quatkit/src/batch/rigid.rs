@@ -281,7 +281,7 @@ fn group_size<T>(what: &'static str, n: usize, weights: Option<&[T]>, groups: us
 /// # Errors
 /// [`Error::OutOfMemory`] if `out` is an [`super::Append`] whose buffer cannot be allocated.
 pub fn random<T: Real>(out: impl Output<[T; 7]>, seed: u64, translation_scale: T) -> Result<(), Error> {
-    super::random_streams(out, seed, |rng| RigidTransform::<T>::random(rng, translation_scale).to_array())
+    super::random_streams(out, seed, |rng, block| block.iter_mut().for_each(|o| *o = RigidTransform::<T>::random(rng, translation_scale).to_array()))
 }
 
 /// The SE(3) matrix functions of one 6-vector, over slices.
