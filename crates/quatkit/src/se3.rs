@@ -135,7 +135,7 @@ const C3_SERIES: [f64; 16] = [
 const SERIES_LIMIT: f64 = 4.0;
 
 /// Above this angle the Jacobians are formed from the unit axis (no `θ³` is formed).
-const LARGE: f64 = 65536.0;
+pub(crate) const LARGE: f64 = 65536.0;
 
 #[inline]
 fn horner<T: Real>(coefficients: &[f64], x: T) -> T {
@@ -164,13 +164,19 @@ fn coeff_c3<T: Real>(theta: T) -> T {
     }
 }
 
+/// The bound below which [`linear_scaled`] applies its map directly: `2^(max exponent − 40)`,
+/// exactly (a product by a power of two), folded to a constant.
+#[inline(always)]
+pub(crate) fn linear_limit<T: Real>() -> T {
+    T::max_value() * T::lit(9.094947017729282e-13)
+}
+
 /// `f(v)` for a linear map `f`, with `v` first scaled by an exact power of two when it is so
 /// large (beyond `2^(max exponent − 40)`) that an intermediate of `f` could overflow: then
 /// `f(v 2^-e) 2^e`, `±∞` only where the true value is beyond the largest float.
 #[inline]
 pub(crate) fn linear_scaled<T: Real, const N: usize>(v: [T; 3], f: impl Fn([T; 3]) -> [T; N]) -> [T; N] {
-    // 2^(max exponent − 40), exactly (a product by a power of two), folded to a constant
-    let big = T::max_value() * T::lit(9.094947017729282e-13);
+    let big = linear_limit::<T>();
     if v[0].abs() < big && v[1].abs() < big && v[2].abs() < big {
         return f(v);
     }

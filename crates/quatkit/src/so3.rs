@@ -61,7 +61,7 @@ use crate::convert::matrix::Matrix3;
 use crate::real::{vec3, Real};
 
 /// Taylor coefficients of `b(θ) = (θ − sin θ)/θ³ = Σ (−1)ᵏ θ²ᵏ/(2k+3)!` (k = 0..11).
-const B_SERIES: [f64; 12] = [
+pub(crate) const B_SERIES: [f64; 12] = [
     0.16666666666666666,
     -0.008333333333333333,
     0.0001984126984126984,
@@ -78,7 +78,7 @@ const B_SERIES: [f64; 12] = [
 
 /// Taylor coefficients of `c(θ) = 1/θ² − cot(θ/2)/(2θ) = Σ |B₂ₙ| θ²ⁿ⁻²/(2n)!` (n = 1..19,
 /// `B₂ₙ` the Bernoulli numbers; radius of convergence 2π).
-const C_SERIES: [f64; 19] = [
+pub(crate) const C_SERIES: [f64; 19] = [
     0.08333333333333333,
     0.001388888888888889,
     3.306878306878307e-05,
@@ -135,7 +135,7 @@ const DB_SERIES: [f64; 13] = [
 ];
 
 /// Below this angle the coefficients use their Taylor series.
-const SERIES_LIMIT: f64 = 2.0;
+pub(crate) const SERIES_LIMIT: f64 = 2.0;
 
 #[inline]
 fn horner<T: Real>(coefficients: &[f64], x: T) -> T {

@@ -7,7 +7,7 @@
 mod common;
 use common::*;
 use quatkit::simd::{self, Level};
-use quatkit::{batch, Error, Matrix3, Quaternion, Real, Rotation};
+use quatkit::{batch, Error, Matrix3, Quaternion, Real, RigidTransform, Rotation};
 use rand::{RngExt, SeedableRng};
 use std::sync::Mutex;
 
@@ -524,4 +524,238 @@ fn slerp_case<T: Real>() {
 fn slerp_agrees_with_the_scalar_method() {
     slerp_case::<f64>();
     slerp_case::<f32>();
+}
+
+// ---------------------------------------------------------------- rigid motions
+
+fn random_transforms<T: Real>(n: usize, seed: u64, translation_scale: f64) -> Vec<[T; 7]> {
+    let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
+    (0..n).map(|_| RigidTransform::<T>::random(&mut rng, T::lit(translation_scale)).to_array()).collect()
+}
+
+/// The rotation part of a transform is unit to 2 ulp.
+fn assert_unit_rotation<T: Real>(what: &str, x: &[T; 7]) {
+    let q = [x[0], x[1], x[2], x[3]];
+    assert!(unit_error(q) <= 2.0, "{what}: rotation not unit: {x:?} ({} ulp)", unit_error(q));
+}
+
+/// `kernel(a, b)` at each level, for `a` and `b` whole, and either one broadcast: every SIMD
+/// result equal to the scalar one (bit for bit), and its rotation unit where `unit`.
+fn algebraic_agrees<A: Copy + Sync, B: Copy + Sync, O: Copy + Default + Send + PartialEq + std::fmt::Debug>(
+    what: &str,
+    a: &[A],
+    b: &[B],
+    kernel: impl Fn(&[A], &[B], &mut [O]) -> Result<(), Error>,
+    kernel_append: impl Fn(&[A], &[B], batch::Append<'_, O>) -> Result<(), Error>,
+    unit: impl Fn(&str, &O),
+) {
+    let n = a.len().max(b.len());
+    let mut cases: Vec<(&[A], &[B])> = vec![(a, b)];
+    if n > 0 {
+        cases.push((&a[..1], b));
+        cases.push((a, &b[..1]));
+    }
+    for (k, (x, y)) in cases.into_iter().enumerate() {
+        let (reference, others) = at_each_level(|| both_outputs(n, |o| kernel_append(x, y, o), |o| kernel(x, y, o)));
+        for (l, got) in others {
+            assert_eq!(got, reference, "{what} {l:?} n={n} case {k}");
+            for g in got.iter().flatten() {
+                unit(what, g);
+            }
+        }
+    }
+}
+
+fn rigid_algebra_case<T: Real>() {
+    for n in LENGTHS {
+        for scale in [1.0, 1e-30, 1e30] {
+            let (a, b) = (random_transforms::<T>(n, 31, scale), random_transforms::<T>(n, 32, scale));
+            let (q, p) = (random_quats::<T>(n, 33), random_vecs::<T>(n, 34, scale));
+            let u = |w: &str, x: &[T; 7]| assert_unit_rotation(w, x);
+            let none = |_: &str, _: &[T; 3]| {};
+            algebraic_agrees("rigid compose", &a, &b, |x, y, o| batch::rigid::compose(x, y, o), |x, y, o| batch::rigid::compose(x, y, o), u);
+            algebraic_agrees("rotation * transform", &q, &b, |x, y, o| batch::rigid::compose_rotation_transform(x, y, o), |x, y, o| batch::rigid::compose_rotation_transform(x, y, o), u);
+            algebraic_agrees("transform * rotation", &a, &q, |x, y, o| batch::rigid::compose_transform_rotation(x, y, o), |x, y, o| batch::rigid::compose_transform_rotation(x, y, o), u);
+            algebraic_agrees("rigid apply", &a, &p, |x, y, o| batch::rigid::apply(x, y, o), |x, y, o| batch::rigid::apply(x, y, o), none);
+            algebraic_agrees("rigid apply_inverse", &a, &p, |x, y, o| batch::rigid::apply_inverse(x, y, o), |x, y, o| batch::rigid::apply_inverse(x, y, o), none);
+            let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::inverse(&a, o), |o| batch::rigid::inverse(&a, o)));
+            for (l, got) in others {
+                assert_eq!(got, reference, "rigid inverse {l:?} n={n}");
+            }
+        }
+    }
+}
+
+#[test]
+fn rigid_products_apply_and_inverse_are_the_scalar_methods_bit_for_bit() {
+    rigid_algebra_case::<f64>();
+    rigid_algebra_case::<f32>();
+}
+
+/// Overflowing and non-finite elements among ordinary ones: the same results where finite
+/// and the same error at the same index at every level.
+fn rigid_overflow_case<T: Real>() {
+    let big = T::max_value();
+    let n = 37;
+    let mut a = random_transforms::<T>(n, 41, 1.0);
+    let b = random_transforms::<T>(n, 42, 1.0);
+    let mut p = random_vecs::<T>(n, 43, 1.0);
+    let same = |what: &str, r: &Result<Vec<[T; 7]>, Error>, others: Vec<(Level, Result<Vec<[T; 7]>, Error>)>| {
+        for (l, got) in others {
+            assert_eq!(&got, r, "{what} {l:?}");
+        }
+    };
+    // a translation at the largest float: its product with a half-turn-free rotation overflows
+    a[21][4] = big;
+    a[21][5] = big;
+    a[30][6] = T::infinity(); // non-finite input: no error, a non-finite result
+    let (r, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::compose(&b, &a, o), |o| batch::rigid::compose(&b, &a, o)));
+    assert_eq!(r.as_ref().unwrap_err().index(), Some(21), "{r:?}");
+    same("compose overflow", &r, others);
+    let (r, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::inverse(&a, o), |o| batch::rigid::inverse(&a, o)));
+    same("inverse overflow", &r, others);
+    p[5] = [-big, -big, T::zero()];
+    a[5] = [T::one(), T::zero(), T::zero(), T::zero(), big, big, T::zero()]; // p − t overflows: the halved form
+    for inverse in [false, true] {
+        let k = |o: &mut [[T; 3]]| if inverse { batch::rigid::apply_inverse(&a, &p, o) } else { batch::rigid::apply(&a, &p, o) };
+        let ka = |o: batch::Append<'_, [T; 3]>| if inverse { batch::rigid::apply_inverse(&a, &p, o) } else { batch::rigid::apply(&a, &p, o) };
+        let (r, others) = at_each_level(|| both_outputs(n, ka, k));
+        for (l, got) in others {
+            assert_eq!(got, r, "apply inverse={inverse} {l:?}");
+        }
+    }
+}
+
+#[test]
+fn rigid_overflows_are_the_scalar_errors() {
+    rigid_overflow_case::<f64>();
+    rigid_overflow_case::<f32>();
+}
+
+/// Exponential coordinates with angles from 0 to beyond 2π and translations of every scale,
+/// plus the lanes the vector formula does not take.
+fn exp_coords_inputs<T: Real>(n: usize, seed: u64) -> Vec<[T; 6]> {
+    let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
+    (0..n)
+        .map(|i| {
+            let angle_scale = [1e-9, 0.1, 1.0, 3.0, 7.0][i % 5];
+            let t_scale = [1.0, 1e-20, 1e20][i % 3];
+            core::array::from_fn(|k| T::lit((rng.random::<f64>() * 2.0 - 1.0) * if k < 3 { angle_scale } else { t_scale }))
+        })
+        .collect()
+}
+
+/// `(ulps of the rotation, ulps of the translation relative to its scale)` between two transforms.
+fn transform_ulps<T: Real>(a: [T; 7], b: [T; 7]) -> (f64, f64) {
+    let (qa, qb) = ([a[0], a[1], a[2], a[3]], [b[0], b[1], b[2], b[3]]);
+    let (ta, tb) = ([a[4], a[5], a[6]], [b[4], b[5], b[6]]);
+    (ulps(qa, qb, T::one()), ulps(ta, tb, T::norm_of(&tb).max(T::min_positive_value())))
+}
+
+fn exp_log_case<T: Real>() {
+    let big = T::max_value();
+    let mut worst = [0.0f64; 4];
+    for n in LENGTHS {
+        let mut xi = exp_coords_inputs::<T>(n, 51 + n as u64);
+        if n > 40 {
+            let specials = [[T::zero(); 6], [T::lit(1e6), T::zero(), T::zero(), T::one(), T::zero(), T::zero()], [T::min_positive_value(), T::zero(), T::zero(), big, T::zero(), T::zero()], [T::one(), T::zero(), T::zero(), big * T::lit(0.25), big * T::lit(0.25), T::zero()]];
+            for (k, s) in specials.iter().enumerate() {
+                xi[k * 7 + 3] = *s;
+            }
+        }
+        let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::from_exp_coords(&xi, o), |o| batch::rigid::from_exp_coords(&xi, o)).unwrap());
+        for (l, got) in &others {
+            for i in 0..n {
+                let theta = T::norm_of(&xi[i][..3]).as_f64();
+                let (dq, dt) = transform_ulps(got[i], reference[i]);
+                // an ulp of θ moves q by θ/2 ulp and J v by about θ ulp of |v|
+                let (bq, bt) = (trig_ulps::<T>() * (theta * 0.5).max(1.0), 2.0 * trig_ulps::<T>() * theta.max(1.0));
+                assert!(dq <= bq && dt <= bt, "from_exp_coords {l:?} n={n} element {i}: {:?} vs {:?} ({dq} ulp, {dt} ulp)", got[i], reference[i]);
+                assert_unit_rotation("from_exp_coords", &got[i]);
+                worst[0] = worst[0].max(dq / (theta * 0.5).max(1.0));
+                worst[1] = worst[1].max(dt / theta.max(1.0));
+            }
+        }
+        let t = reference;
+        let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::as_exp_coords(&t, o), |o| batch::rigid::as_exp_coords(&t, o)).unwrap());
+        for (l, got) in &others {
+            for i in 0..n {
+                let (g, w) = (got[i], reference[i]);
+                let (gw, ww) = ([g[0], g[1], g[2]], [w[0], w[1], w[2]]);
+                let (gv, wv) = ([g[3], g[4], g[5]], [w[3], w[4], w[5]]);
+                let dw = ulps(gw, ww, T::norm_of(&ww).max(T::min_positive_value()));
+                let theta = T::norm_of(&ww).as_f64();
+                let dv = ulps(gv, wv, T::norm_of(&wv).max(T::min_positive_value()));
+                // near θ = π, J⁻¹'s coefficient amplifies the angle's error by about 1/(π − θ)
+                let bv = 4.0 * trig_ulps::<T>() * (1.0 + theta / (std::f64::consts::PI - theta).max(1e-3));
+                assert!(dw <= trig_ulps::<T>() && dv <= bv, "as_exp_coords {l:?} n={n} element {i}: {g:?} vs {w:?} ({dw} ulp, {dv} ulp)");
+                worst[2] = worst[2].max(dw);
+                worst[3] = worst[3].max(dv / (1.0 + theta / (std::f64::consts::PI - theta).max(1e-3)));
+            }
+        }
+    }
+    println!(
+        "[accuracy] simd rigid {}: exp q {:.2} ulp/max(1, θ/2), t {:.2} ulp/max(1, θ); log ω {:.2} ulp, v {:.2} ulp/(1 + θ/(π − θ))",
+        core::any::type_name::<T>(),
+        worst[0],
+        worst[1],
+        worst[2],
+        worst[3]
+    );
+    // a NaN: the same error at the same index at every level
+    let mut xi = exp_coords_inputs::<T>(29, 5);
+    xi[19][4] = T::nan();
+    let (r, others) = at_each_level(|| both_outputs(29, |o| batch::rigid::from_exp_coords(&xi, o), |o| batch::rigid::from_exp_coords(&xi, o)));
+    assert_eq!(r.as_ref().unwrap_err().index(), Some(19));
+    for (l, got) in others {
+        assert_eq!(got.unwrap_err(), *r.as_ref().unwrap_err(), "{l:?}");
+    }
+}
+
+#[test]
+fn exp_coords_agree_with_the_scalar_maps() {
+    exp_log_case::<f64>();
+    exp_log_case::<f32>();
+}
+
+#[test]
+fn se3_vectors_within_the_accuracy_bounds_at_every_level() {
+    // the bounds of tests/accuracy_se3.rs, through the batch kernels at each level
+    let exp = section("se3_exp");
+    let xi: Vec<[f64; 6]> = exp.iter().map(|c| arr::<6>(&c["xi"])).collect();
+    let log = section("se3_log");
+    let ts: Vec<[f64; 7]> = log
+        .iter()
+        .map(|c| RigidTransform::from_components(arr::<3>(&c["t"]), rot(quat(&c["q"]))).unwrap().to_array())
+        .collect();
+    for (l, (exps, logs)) in all_levels(|| {
+        let mut e = vec![[0.0; 7]; xi.len()];
+        batch::rigid::from_exp_coords(&xi, &mut e).unwrap();
+        let mut g = vec![[0.0; 6]; ts.len()];
+        batch::rigid::as_exp_coords(&ts, &mut g).unwrap();
+        (e, g)
+    }) {
+        let mut rot_err = Worst::new("simd se3 exp: rotation", "rad");
+        let mut t_err = Worst::new("simd se3 exp: translation, relative", "rel");
+        let mut unit = Worst::new("simd se3 exp: | |q| - 1 |", "ulp");
+        for (i, (c, x)) in exp.iter().zip(&exps).enumerate() {
+            let at = || format!("{l:?} case {i}");
+            rot_err.see(rotation_error([x[0], x[1], x[2], x[3]], arr::<4>(&c["q"]), arr::<4>(&c["q_lo"])), at);
+            t_err.see(rel_error([x[4], x[5], x[6]], arr::<3>(&c["t"]), arr::<3>(&c["t_lo"])), at);
+            unit.see((Quaternion::from_array([x[0], x[1], x[2], x[3]]).norm() - 1.0).abs() / ULP, at);
+        }
+        let mut w_err = Worst::new("simd se3 log: omega, relative", "rel");
+        let mut v_err = Worst::new("simd se3 log: v, relative", "rel");
+        for (i, (c, g)) in log.iter().zip(&logs).enumerate() {
+            let at = || format!("{l:?} case {i}");
+            let (hi, lo) = (arr::<6>(&c["xi"]), arr::<6>(&c["xi_lo"]));
+            w_err.see(rel_error([g[0], g[1], g[2]], [hi[0], hi[1], hi[2]], [lo[0], lo[1], lo[2]]), at);
+            v_err.see(rel_error([g[3], g[4], g[5]], [hi[3], hi[4], hi[5]], [lo[3], lo[4], lo[5]]), at);
+        }
+        rot_err.check(1e-15);
+        t_err.check(1e-15);
+        unit.check(2.0);
+        w_err.check(1e-15);
+        v_err.check(1e-15);
+    }
 }

@@ -9,6 +9,10 @@
 //! element is reported as [`Error::AtIndex`]; a finite input whose result is beyond the
 //! largest float is [`Error::Overflow`], never a silent `±∞`.
 //!
+//! The products, `apply`, `apply_inverse`, `inverse` and the exponential-coordinate maps run
+//! several elements per instruction ([`crate::simd`], the lane kernels of `simd/rigid.rs`),
+//! with the scalar methods as their reference and fallback.
+//!
 //! ```
 //! use quatkit::batch::{self, rigid};
 //! let a = [[1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]];                         // translate x, broadcast
@@ -22,7 +26,7 @@
 //! # Ok::<(), quatkit::Error>(())
 //! ```
 
-use super::checked::{map1_finite, map2_finite, AllFinite};
+use super::checked::{map2_finite, AllFinite};
 use super::kernel::{map1, try_map1, try_map2, try_map3, try_map_index};
 use super::output::Output;
 use crate::error::{check_finite, nums, Error};
@@ -30,6 +34,8 @@ use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::rigid::{DualQuaternion, RigidTransform};
 use crate::se3::{self, Matrix4, Matrix6, Side};
+use crate::simd::rigid as lanes;
+use crate::simd::run::{run1, run2};
 use crate::Rotation;
 
 #[inline]
@@ -37,14 +43,9 @@ fn x<T: Real>(a: [T; 7]) -> RigidTransform<T> {
     RigidTransform::from_array_unchecked(a)
 }
 
-#[inline]
-fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
-    Rotation::from_quaternion_unchecked(Quaternion::from_array(q))
-}
-
 /// [`Error::Overflow`] of `what` for the inputs printed.
 #[cold]
-fn overflow<T: Real>(what: &'static str, inputs: &[(&str, &[T])]) -> Error {
+pub(crate) fn overflow<T: Real>(what: &'static str, inputs: &[(&str, &[T])]) -> Error {
     let parts: Vec<String> = inputs.iter().map(|(name, v)| format!("{name} = {}", nums(v))).collect();
     Error::Overflow { what, value: parts.join(", ") }
 }
@@ -76,7 +77,7 @@ fn finite_matrix<T: Real, const N: usize>(what: &'static str, m: [[T; N]; N], in
 /// [`Error::AtIndex`] around [`Error::Overflow`] where a translation is beyond the largest
 /// float; [`Error::LengthMismatch`].
 pub fn compose<T: Real>(a: &[[T; 7]], b: &[[T; 7]], out: impl Output<[T; 7]>) -> Result<(), Error> {
-    map2_finite(("a", a), ("b", b), out, |a, b| (x(a) * x(b)).to_array(), |a, b| overflow("compose", &[("a", &a), ("b", &b)]))
+    run2(lanes::Compose, ("a", a), ("b", b), out)
 }
 
 /// `out[i] = r[i] t[i]`: the transform first, then the rotation `r` (`[w, x, y, z]`, unit).
@@ -84,7 +85,7 @@ pub fn compose<T: Real>(a: &[[T; 7]], b: &[[T; 7]], out: impl Output<[T; 7]>) ->
 /// # Errors
 /// As [`compose`].
 pub fn compose_rotation_transform<T: Real>(r: &[[T; 4]], t: &[[T; 7]], out: impl Output<[T; 7]>) -> Result<(), Error> {
-    map2_finite(("rotations", r), ("transforms", t), out, |r, t| (rot(r) * x(t)).to_array(), |r, t| overflow("compose", &[("r", &r), ("t", &t)]))
+    run2(lanes::ComposeRotationTransform, ("rotations", r), ("transforms", t), out)
 }
 
 /// `out[i] = t[i] r[i]`: the rotation `r` first, then the transform.
@@ -92,7 +93,7 @@ pub fn compose_rotation_transform<T: Real>(r: &[[T; 4]], t: &[[T; 7]], out: impl
 /// # Errors
 /// [`Error::LengthMismatch`].
 pub fn compose_transform_rotation<T: Real>(t: &[[T; 7]], r: &[[T; 4]], out: impl Output<[T; 7]>) -> Result<(), Error> {
-    super::kernel::map2(("transforms", t), ("rotations", r), out, |t, r| (x(t) * rot(r)).to_array())
+    run2(lanes::ComposeTransformRotation, ("transforms", t), ("rotations", r), out)
 }
 
 /// `out[i] = R[i] p[i] + t[i]` ([`RigidTransform::apply`]).
@@ -101,7 +102,7 @@ pub fn compose_transform_rotation<T: Real>(t: &[[T; 7]], r: &[[T; 4]], out: impl
 /// [`Error::AtIndex`] around [`Error::Overflow`] for the first finite input whose result has a
 /// component beyond the largest float; [`Error::LengthMismatch`].
 pub fn apply<T: Real>(t: &[[T; 7]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> Result<(), Error> {
-    map2_finite(("transforms", t), ("points", p), out, |t, p| x(t).apply(p), |t, p| overflow("apply", &[("t", &t), ("p", &p)]))
+    run2(lanes::Apply, ("transforms", t), ("points", p), out)
 }
 
 /// `out[i] = R[i]ᵀ (p[i] − t[i])` ([`RigidTransform::apply_inverse`]).
@@ -109,7 +110,7 @@ pub fn apply<T: Real>(t: &[[T; 7]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> R
 /// # Errors
 /// As [`apply`].
 pub fn apply_inverse<T: Real>(t: &[[T; 7]], p: &[[T; 3]], out: impl Output<[T; 3]>) -> Result<(), Error> {
-    map2_finite(("transforms", t), ("points", p), out, |t, p| x(t).apply_inverse(p), |t, p| overflow("apply_inverse", &[("t", &t), ("p", &p)]))
+    run2(lanes::ApplyInverse, ("transforms", t), ("points", p), out)
 }
 
 /// `out[i] = t[i]⁻¹ = (Rᵀ, −Rᵀ t)`.
@@ -118,7 +119,7 @@ pub fn apply_inverse<T: Real>(t: &[[T; 7]], p: &[[T; 3]], out: impl Output<[T; 3
 /// [`Error::AtIndex`] around [`Error::Overflow`] (a translation within an ulp of the largest
 /// float whose rotated components round beyond it); [`Error::LengthMismatch`].
 pub fn inverse<T: Real>(t: &[[T; 7]], out: impl Output<[T; 7]>) -> Result<(), Error> {
-    map1_finite(("transforms", t), out, |t| x(t).inverse().to_array(), |t| overflow("inverse", &[("t", &t)]))
+    run1(lanes::Inverse, ("transforms", t), out)
 }
 
 /// `out[i]` = the transform of `translation[i]` and the rotation `rotation[i]`
@@ -172,7 +173,7 @@ pub fn from_matrix<T: Real>(m: &[Matrix4<T>], orthogonalize: bool, out: impl Out
 /// [`Error::AtIndex`] around [`Error::NonFinite`], or [`Error::Overflow`] where the
 /// translation is beyond the largest float; [`Error::LengthMismatch`].
 pub fn from_exp_coords<T: Real>(xi: &[[T; 6]], out: impl Output<[T; 7]>) -> Result<(), Error> {
-    try_map1(("exponential coordinates", xi), out, |v| finite("from_exp_coords", se3::exp(v)?.to_array(), &[("xi", &v)]))
+    run1(lanes::FromExpCoords, ("exponential coordinates", xi), out)
 }
 
 /// `out[i] = Log(t[i]) = [ω, v]`, the shortest screw ([`se3::log`]).
@@ -181,7 +182,7 @@ pub fn from_exp_coords<T: Real>(xi: &[[T; 6]], out: impl Output<[T; 7]>) -> Resu
 /// [`Error::AtIndex`] around [`Error::Overflow`] (`v` beyond the largest float, for
 /// translations near it); [`Error::LengthMismatch`].
 pub fn as_exp_coords<T: Real>(t: &[[T; 7]], out: impl Output<[T; 6]>) -> Result<(), Error> {
-    map1_finite(("transforms", t), out, |t| se3::log(x(t)), |t| overflow("as_exp_coords", &[("t", &t)]))
+    run1(lanes::AsExpCoords, ("transforms", t), out)
 }
 
 /// `out[i]` = the unit dual quaternion `[q_r, ½ t q_r]` of `t[i]` ([`RigidTransform::as_dual_quat`]).

@@ -26,7 +26,7 @@ fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
 
 /// `(‖v‖, valid)`: the norm of `v` summed directly, valid where that sum is safe or `v = 0`.
 #[inline(always)]
-fn norm<S: Simd, T: Real, const N: usize>(v: [V<S, T>; N]) -> (V<S, T>, M<S, T>) {
+pub(crate) fn norm<S: Simd, T: Real, const N: usize>(v: [V<S, T>; N]) -> (V<S, T>, M<S, T>) {
     let n2 = sum_squares(v);
     (n2.sqrt(), direct_norm_ok(n2) | max_abs(v).eq(n2.lit(0.0)))
 }
@@ -44,7 +44,7 @@ fn two_sum<S: Simd, T: Real>(a: V<S, T>, b: V<S, T>) -> (V<S, T>, V<S, T>) {
 /// multiply-adds and Knuth's TwoSum, and the square root corrected by one Newton step on the
 /// residual. Valid where [`norm`] is.
 #[inline(always)]
-fn norm_accurate<S: Simd, T: Real>(v: P<S, T>) -> (V<S, T>, M<S, T>) {
+pub(crate) fn norm_accurate<S: Simd, T: Real>(v: P<S, T>) -> (V<S, T>, M<S, T>) {
     let p = [v[0] * v[0], v[1] * v[1], v[2] * v[2]];
     let e = [v[0].mul_add(v[0], -p[0]), v[1].mul_add(v[1], -p[1]), v[2].mul_add(v[2], -p[2])];
     let (s, c1) = two_sum(p[0], p[1]);

@@ -112,6 +112,8 @@ macro_rules! record {
 }
 record!(3);
 record!(4);
+record!(6);
+record!(7);
 
 /// A 3×3 matrix as its 9 entries, row by row.
 #[inline(always)]

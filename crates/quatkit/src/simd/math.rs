@@ -36,7 +36,7 @@ fn is_f64<T: Real>() -> bool {
 
 /// Horner's scheme `c[0] + z (c[1] + z (…))`, fused.
 #[inline(always)]
-fn horner<S: Simd, T: Real>(z: V<S, T>, c: &[f64]) -> V<S, T> {
+pub(crate) fn horner<S: Simd, T: Real>(z: V<S, T>, c: &[f64]) -> V<S, T> {
     let mut r = z.lit(c[c.len() - 1]);
     for &k in c[..c.len() - 1].iter().rev() {
         r = r.mul_add(z, z.lit(k));

@@ -160,7 +160,7 @@ impl<T: Real> Kernel1<T> for ToMatrix {
 /// `t16 = v × (p/8)`, `c/16 = s t16 + v × t16`, `p' = (p + c/2) + c/2`: [`Rotation::apply`]'s
 /// overflow-safe form (with `v` negated for the inverse rotation).
 #[inline(always)]
-fn rotate<S: Simd, T: Real>([s, x, y, z]: Q<S, T>, p: P<S, T>) -> P<S, T> {
+pub(crate) fn rotate<S: Simd, T: Real>([s, x, y, z]: Q<S, T>, p: P<S, T>) -> P<S, T> {
     let v = [x, y, z];
     let eighth = s.lit(0.125);
     let t16 = cross(v, [p[0] * eighth, p[1] * eighth, p[2] * eighth]);
@@ -172,7 +172,7 @@ fn rotate<S: Simd, T: Real>([s, x, y, z]: Q<S, T>, p: P<S, T>) -> P<S, T> {
 
 /// `a × b`, as `vec3::cross`.
 #[inline(always)]
-fn cross<S: Simd, T: Real>(a: P<S, T>, b: P<S, T>) -> P<S, T> {
+pub(crate) fn cross<S: Simd, T: Real>(a: P<S, T>, b: P<S, T>) -> P<S, T> {
     [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
