@@ -645,11 +645,11 @@ fn exp_coords_inputs<T: Real>(n: usize, seed: u64) -> Vec<[T; 6]> {
         .collect()
 }
 
-/// `(ulps of the rotation, ulps of the translation relative to its scale)` between two transforms.
-fn transform_ulps<T: Real>(a: [T; 7], b: [T; 7]) -> (f64, f64) {
+/// `(ulps of the rotation, ulps of the translation relative to `scale`)` between two transforms.
+fn transform_ulps<T: Real>(a: [T; 7], b: [T; 7], scale: T) -> (f64, f64) {
     let (qa, qb) = ([a[0], a[1], a[2], a[3]], [b[0], b[1], b[2], b[3]]);
     let (ta, tb) = ([a[4], a[5], a[6]], [b[4], b[5], b[6]]);
-    (ulps(qa, qb, T::one()), ulps(ta, tb, T::norm_of(&tb).max(T::min_positive_value())))
+    (ulps(qa, qb, T::one()), ulps(ta, tb, scale.max(T::min_positive_value())))
 }
 
 fn exp_log_case<T: Real>() {
@@ -667,8 +667,9 @@ fn exp_log_case<T: Real>() {
         for (l, got) in &others {
             for i in 0..n {
                 let theta = T::norm_of(&xi[i][..3]).as_f64();
-                let (dq, dt) = transform_ulps(got[i], reference[i]);
-                // an ulp of θ moves q by θ/2 ulp and J v by about θ ulp of |v|
+                // an ulp of θ moves q by θ/2 ulp and J v by about θ ulp of |v| (near θ = 2π,
+                // |J v| is much smaller than |v|: the error is measured against |v|)
+                let (dq, dt) = transform_ulps(got[i], reference[i], T::norm_of(&xi[i][3..]));
                 let (bq, bt) = (trig_ulps::<T>() * (theta * 0.5).max(1.0), 2.0 * trig_ulps::<T>() * theta.max(1.0));
                 assert!(dq <= bq && dt <= bt, "from_exp_coords {l:?} n={n} element {i}: {:?} vs {:?} ({dq} ulp, {dt} ulp)", got[i], reference[i]);
                 assert_unit_rotation("from_exp_coords", &got[i]);
