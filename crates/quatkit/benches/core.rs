@@ -28,7 +28,8 @@
 //! | `rigid_inverse`    | `RigidTransform::inverse`                 | `DAffine3::inverse`   | `Isometry3::inverse`                      |
 //! | `rigid_to_mat4`    | `RigidTransform::as_matrix`               | `DMat4::from(DAffine3)` | `Isometry3::to_homogeneous`             |
 //! | `rigid_exp`, `rigid_log` | `se3::exp`, `se3::log`              | —                     | —                                         |
-//! | `batch_rigid_compose_100k`, `batch_rigid_apply_100k` | `batch::rigid::{compose, apply}`, plain loop | plain loop | plain loop |
+//! | `batch_rigid_compose_100k`, `batch_rigid_apply_100k` | `batch::rigid::{compose, apply}` (all cores; one thread; scalar level), plain loop | plain loop | plain loop |
+//! | `batch_rigid_inverse_100k`, `batch_rigid_exp_100k`, `batch_rigid_log_100k` | `batch::rigid::{inverse, from_exp_coords, as_exp_coords}` (the same three), plain loop | — | — |
 //!
 //! glam's `DAffine3` stores a 3×3 matrix and a translation (its `inverse` is a general 3×3
 //! inverse, its product a 3×3 matrix product), nalgebra's `Isometry3` a unit quaternion and a
@@ -593,7 +594,7 @@ fn batch_rigid(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("batch_rigid_compose_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch(&mut g, "quatkit_batch", || batch::rigid::compose(black_box(&fa), black_box(&fb), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, || batch::rigid::compose(black_box(&fa), black_box(&fb), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for ((o, &x), &y) in black_box(&mut out_t).iter_mut().zip(black_box(&a)).zip(black_box(&b)) {
             *o = x * y;
@@ -621,7 +622,7 @@ fn batch_rigid(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("batch_rigid_apply_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch(&mut g, "quatkit_batch", || batch::rigid::apply(black_box(&fa), black_box(&p), black_box(&mut out_p)).unwrap());
+    bench_batch_kernel(&mut g, || batch::rigid::apply(black_box(&fa), black_box(&p), black_box(&mut out_p)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for ((o, &x), &y) in black_box(&mut out_l).iter_mut().zip(black_box(&a)).zip(black_box(&p)) {
             *o = x.apply(y);
@@ -638,7 +639,38 @@ fn batch_rigid(c: &mut Criterion) {
         }
     });
     g.finish();
-    black_box((&out_f, &out_t, &out_g, &out_n, &out_p, &out_l, &out_gp, &out_np));
+
+    let mut g = c.benchmark_group("batch_rigid_inverse_100k");
+    g.throughput(Throughput::Elements(N as u64));
+    bench_batch_kernel(&mut g, || batch::rigid::inverse(black_box(&fa), black_box(&mut out_f)).unwrap());
+    bench_batch(&mut g, "quatkit_loop", || {
+        for (o, &x) in black_box(&mut out_t).iter_mut().zip(black_box(&a)) {
+            *o = x.inverse();
+        }
+    });
+    g.finish();
+
+    let xi: Vec<[f64; 6]> = a.iter().map(|t| t.as_exp_coords()).collect();
+    let mut out_xi = vec![[0.0; 6]; N];
+    let mut g = c.benchmark_group("batch_rigid_exp_100k");
+    g.throughput(Throughput::Elements(N as u64));
+    bench_batch_kernel(&mut g, || batch::rigid::from_exp_coords(black_box(&xi), black_box(&mut out_f)).unwrap());
+    bench_batch(&mut g, "quatkit_loop", || {
+        for (o, &x) in black_box(&mut out_t).iter_mut().zip(black_box(&xi)) {
+            *o = se3::exp(x).unwrap();
+        }
+    });
+    g.finish();
+    let mut g = c.benchmark_group("batch_rigid_log_100k");
+    g.throughput(Throughput::Elements(N as u64));
+    bench_batch_kernel(&mut g, || batch::rigid::as_exp_coords(black_box(&fa), black_box(&mut out_xi)).unwrap());
+    bench_batch(&mut g, "quatkit_loop", || {
+        for (o, &x) in black_box(&mut out_xi).iter_mut().zip(black_box(&a)) {
+            *o = se3::log(x);
+        }
+    });
+    g.finish();
+    black_box((&out_f, &out_t, &out_g, &out_n, &out_p, &out_l, &out_gp, &out_np, &out_xi));
 }
 
 // ---------------------------------------------------------------- harness
