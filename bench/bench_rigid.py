@@ -140,6 +140,10 @@ def main(argv=None) -> int:
               for op, libs in single_cases(rng).items()}
     cases, checks = batch_cases(rng, args.n)
     batch = {op: {lib: best_time(fn, 1 if args.quick else 3, repeat) for lib, fn in libs.items()} for op, libs in cases.items()}
+    # the memory floor on this machine, in the same run: a result of the size of a batch of
+    # transforms (N × 7 float64) from two such inputs, as `compose` reads and writes
+    x7 = rng.normal(size=(args.n, 7))
+    floor = best_time(lambda: np.add(x7, x7), 1 if args.quick else 3, repeat)
     versions = {"python": platform.python_version(), "numpy": np.__version__, "quatkit": quatkit.__version__}
     if SRT is not None:
         versions["scipy"] = scipy.__version__
@@ -151,6 +155,8 @@ def main(argv=None) -> int:
     print(table("One transform (µs per call)", "µs", 1e6, single))
     print()
     print(table(f"Batch of N = {args.n:,} (ns per element)", "ns", 1e9 / args.n, batch))
+    print()
+    print(f"Memory floor: np.add of two (N, 7) float64 arrays (a compose's traffic): {floor * 1e9 / args.n:.3g} ns per element")
     print()
     print("Same results (max abs difference vs quatkit): " + ", ".join(f"{name} {d:.1e}" for name, d in checks))
     bad = [name for name, d in checks if not d < 1e-10]
