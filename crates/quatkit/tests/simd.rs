@@ -600,7 +600,8 @@ fn rigid_overflow_case<T: Real>() {
     let mut a = random_transforms::<T>(n, 41, 1.0);
     let b = random_transforms::<T>(n, 42, 1.0);
     let mut p = random_vecs::<T>(n, 43, 1.0);
-    let same = |what: &str, r: &Result<Vec<[T; 7]>, Error>, others: Vec<(Level, Result<Vec<[T; 7]>, Error>)>| {
+    type Outcome<T> = Result<Vec<[T; 7]>, Error>;
+    let same = |what: &str, r: &Outcome<T>, others: Vec<(Level, Outcome<T>)>| {
         for (l, got) in others {
             assert_eq!(&got, r, "{what} {l:?}");
         }
