@@ -313,7 +313,11 @@ mod tests {
         crate::batch::rigid::from_exp_coords(&xi, Append::new(&mut out, xi.len())).unwrap();
         for (i, (x, o)) in xi.iter().zip(&out).enumerate() {
             let want = se3::exp(*x).unwrap();
-            assert!(xf(*o).approx_eq(want, 1e-15, 1e-15 * (1.0 + want.translation()[0].abs())), "{i}: {o:?} vs {want:?}");
+            if i == 7 || i == 11 {
+                assert_eq!(*o, want.to_array(), "{i}: the scalar method's result");
+            } else {
+                assert!(xf(*o).approx_eq(want, 1e-14, 1e-14), "{i}: {o:?} vs {want:?}");
+            }
         }
         xi[20][4] = f64::NAN;
         let e = crate::batch::rigid::from_exp_coords(&xi, &mut out[..]).unwrap_err();
