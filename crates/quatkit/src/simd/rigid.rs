@@ -202,6 +202,13 @@ fn linear_ok<S: Simd, T: Real>(v: P<S, T>) -> M<S, T> {
     max_abs(v).lt(V::splat(v[0].simd(), se3::linear_limit::<T>()))
 }
 
+/// From this many elements on the exponential-coordinate maps run on rayon's threads
+/// (~15 ns an element on one core: a two-thread batch of 8 Ki elements took longer than one
+/// thread, of 16 Ki a little less, in Python on this 2-core machine under load); the algebraic
+/// kernels keep [`crate::batch::PARALLEL_THRESHOLD`] (two threads were no faster than one up to
+/// 64 Ki elements there).
+const EXP_LOG_PARALLEL_FROM: usize = 16 * 1024;
+
 /// `c₁ = b(θ) = (θ − sin θ)/θ³` of `so3`: its series below `θ = 2`, else the closed form with
 /// `sin θ = 2 sin(θ/2) cos(θ/2)` (no cancellation there).
 #[inline(always)]
@@ -217,7 +224,7 @@ fn coeff_b<S: Simd, T: Real>(theta: V<S, T>, sin_half: V<S, T>, cos_half: V<S, T
 /// ([`se3::exp`]).
 pub(crate) struct FromExpCoords;
 impl<T: Real> Kernel1<T> for FromExpCoords {
-    const PARALLEL_FROM: usize = 8 * 1024;
+    const PARALLEL_FROM: usize = EXP_LOG_PARALLEL_FROM;
     type A = [T; 6];
     type O = [T; 7];
     #[inline(always)]
@@ -261,7 +268,7 @@ fn coeff_c<S: Simd, T: Real>(theta: V<S, T>, half: V<S, T>, w: V<S, T>, n: V<S, 
 /// `x, y, z`), `ω = 2 atan2(‖u‖, w) u/‖u‖`, `v = t − ½ ω×t + c ω×(ω×t)` ([`se3::log`]).
 pub(crate) struct AsExpCoords;
 impl<T: Real> Kernel1<T> for AsExpCoords {
-    const PARALLEL_FROM: usize = 8 * 1024;
+    const PARALLEL_FROM: usize = EXP_LOG_PARALLEL_FROM;
     type A = [T; 7];
     type O = [T; 6];
     #[inline(always)]
