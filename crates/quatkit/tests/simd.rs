@@ -603,6 +603,7 @@ fn algebraic_agrees<A: Copy + Sync, B: Copy + Sync, O: Copy + Default + Send + P
     b: &[B],
     kernel: impl Fn(&[A], &[B], &mut [O]) -> Result<(), Error>,
     kernel_append: impl Fn(&[A], &[B], batch::Append<'_, O>) -> Result<(), Error>,
+    kernel_uninit: impl Fn(&[A], &[B], batch::Uninit<'_, O>) -> Result<(), Error>,
     unit: impl Fn(&str, &O),
 ) {
     let n = a.len().max(b.len());
@@ -612,7 +613,7 @@ fn algebraic_agrees<A: Copy + Sync, B: Copy + Sync, O: Copy + Default + Send + P
         cases.push((a, &b[..1]));
     }
     for (k, (x, y)) in cases.into_iter().enumerate() {
-        let (reference, others) = at_each_level(|| both_outputs(n, |o| kernel_append(x, y, o), |o| kernel(x, y, o)));
+        let (reference, others) = at_each_level(|| outputs_agree(n, |o| kernel_append(x, y, o), |o| kernel(x, y, o), |o| kernel_uninit(x, y, o)));
         for (l, got) in others {
             assert_eq!(got, reference, "{what} {l:?} n={n} case {k}");
             for g in got.iter().flatten() {
@@ -622,6 +623,13 @@ fn algebraic_agrees<A: Copy + Sync, B: Copy + Sync, O: Copy + Default + Send + P
     }
 }
 
+/// [`algebraic_agrees`] of one kernel path, through every kind of output.
+macro_rules! algebra {
+    ($what:expr, $a:expr, $b:expr, $k:path, $unit:expr) => {
+        algebraic_agrees($what, $a, $b, |x, y, o| $k(x, y, o), |x, y, o| $k(x, y, o), |x, y, o| $k(x, y, o), $unit)
+    };
+}
+
 fn rigid_algebra_case<T: Real>() {
     for n in LENGTHS {
         for scale in [1.0, 1e-30, 1e30] {
@@ -629,12 +637,12 @@ fn rigid_algebra_case<T: Real>() {
             let (q, p) = (random_quats::<T>(n, 33), random_vecs::<T>(n, 34, scale));
             let u = |w: &str, x: &[T; 7]| assert_unit_rotation(w, x);
             let none = |_: &str, _: &[T; 3]| {};
-            algebraic_agrees("rigid compose", &a, &b, |x, y, o| batch::rigid::compose(x, y, o), |x, y, o| batch::rigid::compose(x, y, o), u);
-            algebraic_agrees("rotation * transform", &q, &b, |x, y, o| batch::rigid::compose_rotation_transform(x, y, o), |x, y, o| batch::rigid::compose_rotation_transform(x, y, o), u);
-            algebraic_agrees("transform * rotation", &a, &q, |x, y, o| batch::rigid::compose_transform_rotation(x, y, o), |x, y, o| batch::rigid::compose_transform_rotation(x, y, o), u);
-            algebraic_agrees("rigid apply", &a, &p, |x, y, o| batch::rigid::apply(x, y, o), |x, y, o| batch::rigid::apply(x, y, o), none);
-            algebraic_agrees("rigid apply_inverse", &a, &p, |x, y, o| batch::rigid::apply_inverse(x, y, o), |x, y, o| batch::rigid::apply_inverse(x, y, o), none);
-            let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::inverse(&a, o), |o| batch::rigid::inverse(&a, o)));
+            algebra!("rigid compose", &a, &b, batch::rigid::compose, u);
+            algebra!("rotation * transform", &q, &b, batch::rigid::compose_rotation_transform, u);
+            algebra!("transform * rotation", &a, &q, batch::rigid::compose_transform_rotation, u);
+            algebra!("rigid apply", &a, &p, batch::rigid::apply, none);
+            algebra!("rigid apply_inverse", &a, &p, batch::rigid::apply_inverse, none);
+            let (reference, others) = at_each_level(|| every_output!(n, |o| batch::rigid::inverse(&a, o)));
             for (l, got) in others {
                 assert_eq!(got, reference, "rigid inverse {l:?} n={n}");
             }
@@ -666,17 +674,15 @@ fn rigid_overflow_case<T: Real>() {
     a[21][4] = big;
     a[21][5] = big;
     a[30][6] = T::infinity(); // non-finite input: no error, a non-finite result
-    let (r, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::compose(&b, &a, o), |o| batch::rigid::compose(&b, &a, o)));
+    let (r, others) = at_each_level(|| every_output!(n, |o| batch::rigid::compose(&b, &a, o)));
     assert_eq!(r.as_ref().unwrap_err().index(), Some(21), "{r:?}");
     same("compose overflow", &r, others);
-    let (r, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::inverse(&a, o), |o| batch::rigid::inverse(&a, o)));
+    let (r, others) = at_each_level(|| every_output!(n, |o| batch::rigid::inverse(&a, o)));
     same("inverse overflow", &r, others);
     p[5] = [-big, -big, T::zero()];
     a[5] = [T::one(), T::zero(), T::zero(), T::zero(), big, big, T::zero()]; // p − t overflows: the halved form
     for inverse in [false, true] {
-        let k = |o: &mut [[T; 3]]| if inverse { batch::rigid::apply_inverse(&a, &p, o) } else { batch::rigid::apply(&a, &p, o) };
-        let ka = |o: batch::Append<'_, [T; 3]>| if inverse { batch::rigid::apply_inverse(&a, &p, o) } else { batch::rigid::apply(&a, &p, o) };
-        let (r, others) = at_each_level(|| both_outputs(n, ka, k));
+        let (r, others) = at_each_level(|| every_output!(n, |o| if inverse { batch::rigid::apply_inverse(&a, &p, o) } else { batch::rigid::apply(&a, &p, o) }));
         for (l, got) in others {
             assert_eq!(got, r, "apply inverse={inverse} {l:?}");
         }
@@ -720,7 +726,7 @@ fn exp_log_case<T: Real>() {
                 xi[k * 7 + 3] = *s;
             }
         }
-        let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::from_exp_coords(&xi, o), |o| batch::rigid::from_exp_coords(&xi, o)).unwrap());
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::rigid::from_exp_coords(&xi, o)).unwrap());
         for (l, got) in &others {
             for i in 0..n {
                 let theta = T::norm_of(&xi[i][..3]).as_f64();
@@ -735,7 +741,7 @@ fn exp_log_case<T: Real>() {
             }
         }
         let t = reference;
-        let (reference, others) = at_each_level(|| both_outputs(n, |o| batch::rigid::as_exp_coords(&t, o), |o| batch::rigid::as_exp_coords(&t, o)).unwrap());
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::rigid::as_exp_coords(&t, o)).unwrap());
         for (l, got) in &others {
             for i in 0..n {
                 let (g, w) = (got[i], reference[i]);
@@ -763,7 +769,7 @@ fn exp_log_case<T: Real>() {
     // a NaN: the same error at the same index at every level
     let mut xi = exp_coords_inputs::<T>(29, 5);
     xi[19][4] = T::nan();
-    let (r, others) = at_each_level(|| both_outputs(29, |o| batch::rigid::from_exp_coords(&xi, o), |o| batch::rigid::from_exp_coords(&xi, o)));
+    let (r, others) = at_each_level(|| every_output!(29, |o| batch::rigid::from_exp_coords(&xi, o)));
     assert_eq!(r.as_ref().unwrap_err().index(), Some(19));
     for (l, got) in others {
         assert_eq!(got.unwrap_err(), *r.as_ref().unwrap_err(), "{l:?}");
