@@ -7,7 +7,7 @@
 mod common;
 use common::*;
 use quatkit::simd::{self, Level};
-use quatkit::{batch, Error, Matrix3, Quaternion, Real, RigidTransform, Rotation};
+use quatkit::{batch, Error, Quaternion, Real, RigidTransform, Rotation};
 use rand::{RngExt, SeedableRng};
 use std::sync::Mutex;
 
