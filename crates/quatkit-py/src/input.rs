@@ -299,6 +299,12 @@ pub fn finite_as<T: Elem>(x: f64, what: &str) -> PyResult<T> {
 
 /// `ValueError` naming `what` and the first bad element unless every value is finite.
 pub fn check_finite<T: Elem>(values: &[T], k: usize, shape: &[usize], what: &str) -> PyResult<()> {
+    // a branch-free pass first (it vectorises; the early-exit search does not, and was 15 % of
+    // a 10⁶-point RigidTransform.apply); the element is searched for only when it fails
+    let max = <T as num_traits::Float>::max_value();
+    if values.chunks(256).all(|c| c.iter().fold(true, |ok, &v| ok & (num_traits::Float::abs(v) <= max))) {
+        return Ok(());
+    }
     if let Some(p) = values.iter().position(|v| !v.is_finite()) {
         let e = p / k.max(1);
         let bad: Vec<String> = values[e * k..(e * k + k).min(values.len())].iter().map(|v| crate::errors::num(v.as_f64())).collect();

@@ -89,21 +89,10 @@ pub fn transform_data<'a>(obj: &'a Bound<'_, PyAny>, what: &str) -> PyResult<&'a
     }
 }
 
-/// `true` when every value is finite: a branch-free pass in blocks, which the compiler
-/// vectorises (`check_finite`'s search for the first bad element, a scalar loop that took
-/// 15 % of a 10⁶-point `apply` (perf), runs only when this fails, to name it).
-fn all_finite<T: Elem>(values: &[T]) -> bool {
-    let max = <T as num_traits::Float>::max_value();
-    values.chunks(256).all(|c| c.iter().fold(true, |ok, &v| ok & (num_traits::Float::abs(v) <= max)))
-}
-
 /// The rows `[T; K]` of an array argument `(..., K)`, all finite, and their leading shape.
 fn finite_rows<'a, T: Elem, const K: usize>(a: &'a Floats<'_, T>, what: &str) -> PyResult<(Vec<usize>, &'a [[T; K]])> {
     let shape = a.lead(&[K], what)?;
-    let values = a.values()?;
-    if !all_finite(values) {
-        check_finite(values, K, &shape, what)?;
-    }
+    check_finite(a.values()?, K, &shape, what)?;
     Ok((shape, a.rows::<K>()?))
 }
 
