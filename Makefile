@@ -123,7 +123,7 @@ bench: build
 	$(VPY) -c "import pytransform3d" 2>/dev/null || $(PIP) install "pytransform3d>=3.6"
 	$(VPY) -c "import dqrobotics" 2>/dev/null || $(PIP) install dqrobotics || echo "dqrobotics: no wheel for this Python, measured without it"
 	env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE $(VPY) bench/bench_rigid.py
-	cargo bench -p quatkit --bench core --quiet -- --noplot
+	cargo bench -p quatkit --bench core --quiet -- --noplot --warm-up-time 1 --measurement-time 2
 	$(VPY) bench/readme_table.py
 
 # Orientation files and Dask at scale (10^7-row Parquet, 10^6-row CSV, a 32 GB Zarr store: needs

@@ -219,6 +219,7 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="fewer repeats (a rough run)")
     args = ap.parse_args(argv)
     repeat = 3 if args.quick else 7
+    load_start = os.getloadavg()[0]  # the machine's load, recorded beside the figures
     rng = np.random.default_rng(12345)
 
     single = {}
@@ -257,7 +258,8 @@ def main(argv=None) -> int:
     out = pathlib.Path(__file__).resolve().parent / "results"
     out.mkdir(exist_ok=True)
     with open(out / "python.json", "w") as f:
-        json.dump({"versions": versions, "n": args.n, "single_s": single, "batch_s": batch, "reference_s": {"np.add": reference}}, f, indent=1)
+        json.dump({"versions": versions, "n": args.n, "single_s": single, "batch_s": batch, "reference_s": {"np.add": reference},
+                   "load": [load_start, os.getloadavg()[0]]}, f, indent=1)
     bad = [name for name, d in checks if not d < 1e-12]
     if bad:
         print("WARNING: results differ for " + ", ".join(bad), file=sys.stderr)

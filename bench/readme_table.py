@@ -100,14 +100,24 @@ def rust_table(criterion: pathlib.Path) -> list[str]:
             rows.append((group, times))
     if not rows:
         return ["**Rust**: no criterion results (run `cargo bench -p quatkit --bench core`)."]
-    extra = sorted({lib for _, t in rows for lib in t} - set(RUST_LIBS))
-    libs = RUST_LIBS + extra
-    out = ["**Rust, criterion** (median ns per element; `_x256`: 256 distinct inputs per iteration, "
-           "`batch_*_100k`: 10⁵ elements, `quatkit_batch*`: the batch kernels on 2 / 1 thread(s) and at the scalar level)", ""]
-    out += ["| group | " + " | ".join(libs) + " |", "|---|" + "---|" * len(libs)]
-    for group, t in rows:
-        out.append(f"| {group} | " + " | ".join(number(t.get(lib)) for lib in libs) + " |")
-    return out
+    out = []
+    single = [(g, t) for g, t in rows if not g.startswith("batch_")]
+    batches = [(g, t) for g, t in rows if g.startswith("batch_")]
+    for title, part in [
+        ("**Rust, one operation at a time** (criterion median, ns per element; `_x256`: 256 distinct inputs per "
+         "iteration; `checked` / `unchecked`: with and without the orthogonality check)", single),
+        ("**Rust, batches of 10⁵** (criterion median, ns per element; `batch`: quatkit's batch kernel on every "
+         "core, `1 thread`, and at the scalar level on one thread; `loop`: a plain loop of quatkit's scalar method)", batches),
+    ]:
+        libs = [lib for lib in ["quatkit", "quatkit_checked", "quatkit_unchecked", "quatkit_batch", "quatkit_batch_1thread",
+                                "quatkit_batch_scalar", "quatkit_loop", "glam", "nalgebra"] if any(lib in t for _, t in part)]
+        libs += sorted({lib for _, t in part for lib in t} - set(libs))
+        names = [lib.replace("quatkit_batch_1thread", "1 thread").replace("quatkit_batch_scalar", "scalar level")
+                 .replace("quatkit_", "") for lib in libs]
+        out += [title, "", "| group | " + " | ".join(names) + " |", "|---|" + "---|" * len(libs)]
+        out += [f"| {g} | " + " | ".join(number(t.get(lib)) for lib in libs) + " |" for g, t in part]
+        out.append("")
+    return out[:-1]
 
 
 def main() -> int:
@@ -121,7 +131,9 @@ def main() -> int:
     if py.is_file():
         res = json.loads(py.read_text())
         versions = ", ".join(f"{k} {v}" for k, v in res["versions"].items())
-        lines += [f"Measured by `make bench` on {machine()} ({versions}); one run, each figure the best of its repeats.", ""]
+        load = res.get("load")
+        at = f", load average {load[0]:.1f} at the start and {load[1]:.1f} at the end of the Python part" if load else ""
+        lines += [f"Measured by `make bench` on {machine()} ({versions}{at}); one run, each figure the best of its repeats.", ""]
         lines += python_table(res)
     else:
         lines += ["**Python**: no results (run `bench/bench_python.py`)."]
