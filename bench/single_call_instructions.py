@@ -22,6 +22,7 @@ import numpy as np, quatkit as qk, sys
 r = qk.Rotation.from_rotvec([0.3, -1.2, 2.0]); s = qk.Rotation.from_rotvec([1.0, 0.5, -0.7])
 v = [1.0, 2.0, 3.0]; va = np.array(v); v4 = [0.5, 0.5, 0.5, 0.5]; m = np.eye(3)
 q = qk.Quaternion(1.0, 2.0, 3.0, 4.0); p = qk.Quaternion(0.5, 1.0, -1.0, 2.0)
+a = qk.RigidTransform.random(rng=1); b = qk.RigidTransform.random(rng=2)
 for _ in range(int(sys.argv[1])):
     {statement}
 """

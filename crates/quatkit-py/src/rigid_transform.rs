@@ -381,8 +381,12 @@ impl PyRigidTransform {
             // fast path: one and one, float64
             if let (Data::F64(x), Data::F64(y)) = (&self.data, b) {
                 if let (Some(p), Some(q)) = (x.single(), y.single()) {
-                    let ab = compute_one(CTX, |o| rigid::compose(&[p], &[q], o))?;
-                    return Ok(Py::new(py, PyRigidTransform::from(Batch::one(ab)))?.into_any());
+                    // the scalar product directly (stored transforms are valid); a translation
+                    // that overflows takes the batch path below, which reports it
+                    let ab = (quatkit::RigidTransform::from_array_unchecked(p) * quatkit::RigidTransform::from_array_unchecked(q)).to_array();
+                    if ab.iter().all(|c| c.is_finite()) {
+                        return Ok(Py::new(py, PyRigidTransform::from(Batch::one(ab)))?.into_any());
+                    }
                 }
             }
             fn typed<T: Elem>(py: Python<'_>, x: &Batch<T, 7>, y: &Batch<T, 7>) -> PyResult<PyRigidTransform> {
