@@ -23,6 +23,7 @@
 //! | `normalize`        | `Quaternion::normalize` (checked), `normalize_unchecked` | `DQuat::normalize` | `Quaternion::normalize` |
 //! | `batch_compose_100k` | `batch::compose` (all cores; one thread; scalar level), plain loop | plain loop | plain loop |
 //! | `batch_rotate_100k`  | `batch::apply` (same three), plain loop | plain loop            | plain loop                                |
+//! | `batch_mat3_to_quat_x256`, `_100k` | `batch::from_matrix` (same three), checked and unchecked loops | plain loop | plain loop |
 //! | `rigid_compose`    | `RigidTransform * RigidTransform`         | `DAffine3 * DAffine3` | `Isometry3 * Isometry3`                   |
 //! | `rigid_apply`      | `RigidTransform::apply`                   | `DAffine3::transform_point3` | `Isometry3::transform_point`       |
 //! | `rigid_inverse`    | `RigidTransform::inverse`                 | `DAffine3::inverse`   | `Isometry3::inverse`                      |
@@ -456,6 +457,60 @@ fn batch_rotate(c: &mut Criterion) {
     black_box((&out_p, &out_l, &out_g, &out_n));
 }
 
+/// `batch::from_matrix` (checked) over `n` matrices, beside plain loops of quatkit's checked
+/// and unchecked methods, glam and nalgebra: `batch_mat3_to_quat_x256` (L1-resident, below
+/// every rayon threshold) and `batch_mat3_to_quat_100k`.
+fn batch_mat3_to_quat_n(c: &mut Criterion, name: &str, n: usize) {
+    let rs = random_rotations(&mut rng(), n);
+    let m: Vec<Matrix3<f64>> = rs.iter().map(|r| r.to_matrix()).collect();
+    let gm: Vec<DMat3> = m.iter().copied().map(to_glam_m).collect();
+    let nm: Vec<na::Rotation3<f64>> = m.iter().copied().map(to_na_m).collect();
+
+    let mut out_q = vec![[0.0; 4]; n];
+    let mut out_r = vec![Rotation::identity(); n];
+    let mut out_g = vec![DQuat::IDENTITY; n];
+    let mut out_n = vec![na::UnitQuaternion::identity(); n];
+
+    batch::from_matrix(&m, &mut out_q).unwrap();
+    for i in (0..n).step_by(97) {
+        assert_same_rotation("batch from_matrix", rs[i].to_array(), out_q[i]);
+        assert_same_rotation("batch from_matrix/glam", out_q[i], glam_q_array(DQuat::from_mat3(&gm[i])));
+    }
+
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(n as u64));
+    bench_batch_kernel(&mut g, || {
+        batch::from_matrix(black_box(&m), black_box(&mut out_q)).unwrap();
+    });
+    bench_batch(&mut g, "quatkit_loop_checked", || {
+        for (o, &a) in black_box(&mut out_r).iter_mut().zip(black_box(&m)) {
+            *o = Rotation::from_matrix(a).unwrap();
+        }
+    });
+    bench_batch(&mut g, "quatkit_loop_unchecked", || {
+        for (o, &a) in black_box(&mut out_r).iter_mut().zip(black_box(&m)) {
+            *o = Rotation::from_matrix_unchecked(a);
+        }
+    });
+    bench_batch(&mut g, "glam", || {
+        for (o, a) in black_box(&mut out_g).iter_mut().zip(black_box(&gm)) {
+            *o = DQuat::from_mat3(a);
+        }
+    });
+    bench_batch(&mut g, "nalgebra", || {
+        for (o, a) in black_box(&mut out_n).iter_mut().zip(black_box(&nm)) {
+            *o = na::UnitQuaternion::from_rotation_matrix(a);
+        }
+    });
+    g.finish();
+    black_box((&out_q, &out_r, &out_g, &out_n));
+}
+
+fn batch_mat3_to_quat(c: &mut Criterion) {
+    batch_mat3_to_quat_n(c, "batch_mat3_to_quat_x256", K);
+    batch_mat3_to_quat_n(c, "batch_mat3_to_quat_100k", N);
+}
+
 // ---------------------------------------------------------------- rigid motions
 
 fn random_transforms(rng: &mut Pcg64Mcg, n: usize) -> Vec<RigidTransform<f64>> {
@@ -659,7 +714,7 @@ criterion_group! {
 criterion_group! {
     name = batches;
     config = config();
-    targets = batch_compose, batch_rotate
+    targets = batch_compose, batch_rotate, batch_mat3_to_quat
 }
 
 criterion_group! {
