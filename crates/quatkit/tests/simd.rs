@@ -581,3 +581,183 @@ fn slerp_agrees_with_the_scalar_method() {
     slerp_case::<f64>();
     slerp_case::<f32>();
 }
+
+// ---------------------------------------------------------------- matrix → quaternion
+
+type Mat<T> = [[T; 3]; 3];
+
+fn random_matrices<T: Real>(n: usize, seed: u64) -> Vec<Mat<T>> {
+    random_quats::<T>(n, seed).into_iter().map(|q| Rotation::from_quaternion_unchecked(Quaternion::from_array(q)).to_matrix()).collect()
+}
+
+fn lit_matrix<T: Real>(m: [[f64; 3]; 3]) -> Mat<T> {
+    m.map(|row| row.map(T::lit))
+}
+
+/// The matrix of the rotation vector `v` (in `f64`, rounded to `T`).
+fn rotvec_matrix<T: Real>(v: [f64; 3]) -> Mat<T> {
+    lit_matrix(Rotation::<f64>::from_rotvec(v).unwrap().to_matrix())
+}
+
+/// `R diag(1 + δ, 1, 1)`: `‖mᵀm − I‖_F ≈ 2δ + δ²`.
+fn stretched<T: Real>(r: Mat<T>, delta: T) -> Mat<T> {
+    r.map(|row| [row[0] * (T::one() + delta), row[1], row[2]])
+}
+
+/// The hard matrices of matrix → quaternion: each of Shepperd's four cases (trace or
+/// `m₀₀`, `m₁₁`, `m₂₂` largest), ties between them, half turns (`w = 0`, the canonical sign's
+/// tie-break), near-identity, just inside and outside the orthogonality tolerance (and a
+/// sweep across it), reflections, NaN and ∞.
+fn hard_matrices<T: Real>() -> Vec<Mat<T>> {
+    let mut ms: Vec<Mat<T>> = vec![
+        rotvec_matrix([0.3, -0.2, 0.1]),     // trace largest
+        rotvec_matrix([2.9, 0.3, -0.2]),     // m00
+        rotvec_matrix([0.1, -3.0, 0.4]),     // m11
+        rotvec_matrix([-0.2, 0.1, 3.1]),     // m22
+        rotvec_matrix([1e-9, 2e-9, -3e-9]),  // near identity
+        rotvec_matrix([0.0, 0.0, 1e-300]),   // the identity to rounding
+        lit_matrix([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+        lit_matrix([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]),  // 180° about x
+        lit_matrix([[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]),  // about y
+        lit_matrix([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, 1.0]]),  // about z
+        lit_matrix([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]]),   // about (1, 1, 0): m00 = m11 tie
+        lit_matrix([[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]]), // about (0, 1, −1): sign tie-break
+        lit_matrix([[0.0, 0.0, -1.0], [0.0, -1.0, 0.0], [-1.0, 0.0, 0.0]]), // about (1, 0, −1)
+        lit_matrix([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]),   // about (0, 1, 1)
+        lit_matrix([[-1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0], [2.0 / 3.0, -1.0 / 3.0, 2.0 / 3.0], [2.0 / 3.0, 2.0 / 3.0, -1.0 / 3.0]]), // 180° about (1, 1, 1): a three-way tie
+        rotvec_matrix([0.0, 0.0, std::f64::consts::PI * (1.0 - 1e-12)]),
+        rotvec_matrix([std::f64::consts::PI / 2.0, 0.0, 0.0]),
+        // reflections
+        lit_matrix([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]),
+        lit_matrix([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]),
+        rotvec_matrix::<T>([0.4, 1.0, -2.0]).map(|row| row.map(|x| -x)),
+        // not finite, not orthogonal at all
+        lit_matrix([[f64::NAN, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+        lit_matrix([[1.0, 0.0, 0.0], [0.0, 1.0, f64::INFINITY], [0.0, 0.0, 1.0]]),
+        lit_matrix([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, f64::NEG_INFINITY, 1.0]]),
+        lit_matrix([[0.0; 3]; 3]),
+        lit_matrix([[2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]),
+        lit_matrix([[1e300, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+    ];
+    let tol = T::ORTHOGONALITY_TOLERANCE;
+    let r = rotvec_matrix::<T>([0.7, -1.1, 0.4]);
+    let eye = lit_matrix::<T>([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    for base in [eye, r] {
+        // just inside and just outside (‖mᵀm − I‖ ≈ 2δ)
+        for f in [0.4, 0.49, 0.51, 0.6] {
+            ms.push(stretched(base, T::lit(f) * tol));
+        }
+        // a sweep across the tolerance: 1 + δ over consecutive floats around √(1 + tol)
+        let edge = (T::one() + tol).sqrt() - T::one();
+        for k in -40..=40 {
+            ms.push(stretched(base, edge + T::lit(f64::from(k)) * T::epsilon()));
+        }
+    }
+    ms
+}
+
+/// Agreement of the lanes with the scalar method, in ulps: `f64` bit for bit, `f32` (norm
+/// summed in `f32`, not `f64`) within 2.
+fn from_matrix_bound<T: Real>() -> f64 {
+    f32_only::<T>(2.0)
+}
+
+fn from_matrix_case<T: Real>() -> f64 {
+    let mut worst = 0.0f64;
+    let bound = from_matrix_bound::<T>();
+    for n in LENGTHS {
+        let m = random_matrices::<T>(n, 21);
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::from_matrix(&m, o)).unwrap());
+        for i in 0..n {
+            assert_eq!(reference[i], Rotation::from_matrix(m[i]).unwrap().to_array(), "the scalar level is the scalar method");
+        }
+        for (l, got) in others {
+            check_quats::<T>(&format!("from_matrix {l:?} n={n}"), &got, &reference, bound, true);
+            for (g, w) in got.iter().zip(&reference) {
+                worst = worst.max(ulps(*g, *w, T::one()));
+            }
+        }
+    }
+    // each hard matrix alone among random rotations, at several lane positions: the same
+    // result or the same error as the scalar method
+    let hard = hard_matrices::<T>();
+    for (h, special) in hard.iter().enumerate() {
+        for pos in [0, 5, 16, 32] {
+            let mut m = random_matrices::<T>(33, 22 + h as u64);
+            m[pos] = *special;
+            let (reference, others) = at_each_level(|| every_output!(m.len(), |o| batch::from_matrix(&m, o)));
+            match &reference {
+                Ok(q) => assert_eq!(q[pos], Rotation::from_matrix(*special).unwrap().to_array()),
+                Err(e) => {
+                    assert_eq!(e.index(), Some(pos), "hard matrix {h}: {e}");
+                    assert_eq!(*e, Rotation::from_matrix(*special).unwrap_err().at(pos));
+                }
+            }
+            for (l, got) in others {
+                match (&got, &reference) {
+                    (Ok(g), Ok(w)) => {
+                        check_quats::<T>(&format!("from_matrix {l:?} hard matrix {h} at {pos}"), g, w, bound, true);
+                        worst = worst.max(ulps(g[pos], w[pos], T::one()));
+                    }
+                    _ => assert_eq!(got, reference, "from_matrix {l:?} hard matrix {h} ({special:?}) at {pos}"),
+                }
+            }
+        }
+    }
+    // the first failing index is reported, as by the scalar path (a NaN after a reflection)
+    let mut m = random_matrices::<T>(40, 23);
+    m[29] = hard[20];
+    m[7] = hard[17];
+    let (reference, others) = at_each_level(|| every_output!(m.len(), |o| batch::from_matrix(&m, o)));
+    assert!(matches!(&reference, Err(Error::AtIndex { index: 7, source }) if matches!(**source, Error::NotARotation { .. })), "{reference:?}");
+    for (l, got) in others {
+        assert_eq!(got, reference, "{l:?}");
+    }
+    worst
+}
+
+#[test]
+fn from_matrix_agrees_with_the_scalar_method_and_its_errors() {
+    let w64 = from_matrix_case::<f64>();
+    let w32 = from_matrix_case::<f32>();
+    eprintln!("from_matrix lanes vs scalar: f64 {w64} ulp, f32 {w32} ulp");
+    assert_eq!(w64, 0.0);
+}
+
+#[test]
+fn from_matrix_lanes_decide_the_tolerance_as_the_scalar_check() {
+    // the sweep across the tolerance in hard_matrices holds both outcomes
+    fn outcomes<T: Real>() -> (usize, usize) {
+        let ms = hard_matrices::<T>();
+        let ok = ms.iter().filter(|m| Rotation::from_matrix(**m).is_ok()).count();
+        (ok, ms.len() - ok)
+    }
+    for (ok, bad) in [outcomes::<f64>(), outcomes::<f32>()] {
+        assert!(ok > 40 && bad > 40, "{ok} accepted, {bad} rejected");
+    }
+}
+
+#[test]
+fn matrix_to_quaternion_vectors_within_5e16_rad_at_every_level() {
+    let cases = section("matrix_to_quat");
+    let m: Vec<[[f64; 3]; 3]> = cases.iter().map(|c| matrix(&c["m"])).collect();
+    let m32: Vec<[[f32; 3]; 3]> = m.iter().map(|m| m.map(|row| row.map(|x| x as f32))).collect();
+    for (l, (q, q32)) in all_levels(|| {
+        let mut q = vec![[0.0; 4]; m.len()];
+        batch::from_matrix(&m, &mut q).unwrap();
+        let mut q32 = vec![[0.0f32; 4]; m.len()];
+        batch::from_matrix(&m32, &mut q32).unwrap();
+        (q, q32)
+    }) {
+        let mut worst = Worst::new("matrix -> quaternion, batch", "rad");
+        let mut worst32 = Worst::new("f32 matrix -> quaternion, batch, vs f64 reference", "rad");
+        for (i, c) in cases.iter().enumerate() {
+            let (hi, lo) = (arr::<4>(&c["q"]), arr::<4>(&c["q_lo"]));
+            worst.see(rotation_error(q[i], hi, lo), || format!("{l:?} case {i}"));
+            assert!(unit_error(q[i]) <= 2.0, "{l:?} case {i} not unit");
+            worst32.see(rotation_error(q32[i].map(f64::from), hi, lo), || format!("{l:?} case {i}"));
+        }
+        worst.check(5e-16);
+        worst32.check(8.0 * f32::EPSILON as f64);
+    }
+}

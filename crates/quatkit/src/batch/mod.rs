@@ -8,7 +8,7 @@
 //! for the costlier kernels, such as [`slerp`]) the work is shared by rayon's threads.
 //!
 //! The hot kernels (compose, normalize, renormalize, apply, apply_inverse, to_matrix, angle,
-//! angle_between, chordal_distance, to_rotvec, from_rotvec, slerp) run several elements per
+//! angle_between, chordal_distance, to_rotvec, from_rotvec, slerp, from_matrix) run several elements per
 //! instruction where the CPU allows it ([`crate::simd`]); their results are those of the
 //! scalar methods (bit for bit for the algebraic ones in `f64`, within the documented ulps for
 //! those built on `sin`/`cos`/`atan2`), with the same errors at the same index.
@@ -43,7 +43,7 @@ pub use output::{run_length, Append, Output, Uninit, BLOCK, CHUNK, PARALLEL_THRE
 pub(crate) use output::try_fill_from;
 pub use representations::{from_euler, from_gibbs, from_mrp, from_two_vectors, mean, to_euler, to_gibbs, to_mrp};
 use kernel::{map1, map3, try_map1, try_map2};
-use crate::simd::{angles, interp as lerp, rotation as lanes};
+use crate::simd::{angles, interp as lerp, matrix, rotation as lanes};
 use crate::simd::run::{run1, run2, run3};
 
 use crate::convert::matrix::Matrix3;
@@ -159,7 +159,7 @@ pub fn to_matrix<T: Real>(q: &[[T; 4]], out: impl Output<Matrix3<T>>) -> Result<
 /// [`Error::AtIndex`] around [`Error::NotARotation`] / [`Error::NonFinite`];
 /// [`Error::LengthMismatch`].
 pub fn from_matrix<T: Real>(m: &[Matrix3<T>], out: impl Output<[T; 4]>) -> Result<(), Error> {
-    try_map1(("matrices", m), out, |m| Ok(Rotation::from_matrix(m)?.to_array()))
+    run1(matrix::FromMatrix, ("matrices", m), out)
 }
 
 /// `out[i]` = the nearest rotation to `m[i]` ([`Rotation::from_matrix_orthogonalized`]).

@@ -34,6 +34,7 @@ mod layout;
 pub(crate) mod angles;
 pub(crate) mod interp;
 pub(crate) mod math;
+pub(crate) mod matrix;
 pub(crate) mod rotation;
 pub(crate) mod run;
 
