@@ -111,6 +111,11 @@ pub(crate) fn is_rotation<S: Simd, T: Real>(m: Mat<S, T>, tolerance: T) -> M<S, 
 /// `batch::from_matrix` ([`Rotation::from_matrix`]): the check and Shepperd's method in
 /// lanes; lanes that fail the check (or that the vector formula cannot take) get the scalar
 /// method's result or error.
+///
+/// Rayon threshold: the default (`batch::PARALLEL_THRESHOLD`). The lanes cost ~8 ns an
+/// element (`f64`, AVX-512); in a 1- vs 2-thread run from 8·10³ to 10⁶ elements (into a
+/// buffer, the machine shared, load ~3 on 2 cores) two threads were 4–10 % slower at every
+/// size, so nothing supports going parallel earlier than the other cheap kernels.
 pub(crate) struct FromMatrix;
 impl<T: Real> Kernel1<T> for FromMatrix {
     type A = Matrix3<T>;
