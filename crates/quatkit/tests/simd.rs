@@ -624,6 +624,10 @@ fn hard_matrices<T: Real>() -> Vec<Mat<T>> {
         lit_matrix([[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, -1.0, 0.0]]), // about (0, 1, −1): sign tie-break
         lit_matrix([[0.0, 0.0, -1.0], [0.0, -1.0, 0.0], [-1.0, 0.0, 0.0]]), // about (1, 0, −1)
         lit_matrix([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]),   // about (0, 1, 1)
+        // half turns whose chosen row starts 0, negative (about (0.6, −0.8, 0): case m11), and
+        // 0, 0, negative (about (0, −0.6, 0.8): case m22): the tie-break flips them
+        lit_matrix([[-0.28, -0.96, 0.0], [-0.96, 0.28, 0.0], [0.0, 0.0, -1.0]]),
+        lit_matrix([[-1.0, 0.0, 0.0], [0.0, -0.28, -0.96], [0.0, -0.96, 0.28]]),
         lit_matrix([[-1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0], [2.0 / 3.0, -1.0 / 3.0, 2.0 / 3.0], [2.0 / 3.0, 2.0 / 3.0, -1.0 / 3.0]]), // 180° about (1, 1, 1): a three-way tie
         rotvec_matrix([0.0, 0.0, std::f64::consts::PI * (1.0 - 1e-12)]),
         rotvec_matrix([std::f64::consts::PI / 2.0, 0.0, 0.0]),
@@ -706,8 +710,8 @@ fn from_matrix_case<T: Real>() -> f64 {
     }
     // the first failing index is reported, as by the scalar path (a NaN after a reflection)
     let mut m = random_matrices::<T>(40, 23);
-    m[29] = hard[20];
-    m[7] = hard[17];
+    m[29] = hard[22];
+    m[7] = hard[19];
     let (reference, others) = at_each_level(|| every_output!(m.len(), |o| batch::from_matrix(&m, o)));
     assert!(matches!(&reference, Err(Error::AtIndex { index: 7, source }) if matches!(**source, Error::NotARotation { .. })), "{reference:?}");
     for (l, got) in others {
