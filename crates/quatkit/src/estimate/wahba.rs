@@ -11,7 +11,7 @@
 //! vectors, and above all at extreme weight ratios, where `‖K‖` follows the heavy pairs and
 //! the gap the light ones (weights `[10¹⁰, 1]`: ~10⁻⁶ rad). Forming `B` in `f64` already
 //! rounds the light pairs' share away there, so no `f64` method on `B` (SVD included) can do
-//! better. quatkit therefore accumulates `B` in double-double ([`super::double_double`],
+//! better. quatkit therefore accumulates `B` in double-double (`estimate::double_double`,
 //! ~106 bits) and polishes the eigenvector by Newton's method on `f(R) = tr(Rᵀ B)` over
 //! `R ← Exp(δ) R`: with `S = B Rᵀ`, the gradient is `g = vee(Sᵀ − S)` (`Σ wᵢ cᵢ × aᵢ`,
 //! `cᵢ = R bᵢ`) and the Hessian `M = sym(S) − tr(S) I`, both exact for the `f64` matrix of `R`
