@@ -16,7 +16,9 @@
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
 use pyo3::prelude::*;
-use quatkit::batch::{Append, Output, Uninit};
+use quatkit::batch::{run_length, Append, Output, Uninit};
+use rayon::prelude::*;
+use std::mem::MaybeUninit;
 use quatkit::Error;
 use std::marker::PhantomData;
 
@@ -148,12 +150,12 @@ impl<E: bytemuck::Pod> Buffer<E> {
             }
             let mut filled = false;
             let slots = v.spare_capacity_mut().get_mut(..n).ok_or_else(|| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
-            kernel(Dest::Uninit(Uninit::new(slots, &mut filled))).map_err(BufferError::Kernel)?;
+            kernel(Dest::Spare(Spare { slots, filled: &mut filled })).map_err(BufferError::Kernel)?;
             if !filled {
                 return Err(BufferError::Memory(crate::errors::internal("a kernel returned without writing its result")));
             }
             // SAFETY: `len` was 0 and the capacity holds the `n` slots (`get_mut(..n)` succeeded);
-            // they are initialised: `filled` is set only by an `Uninit` write method once it has
+            // they are initialised: `filled` is set only by a `Spare` write method once it has
             // written every one of them.
             unsafe { v.set_len(n) };
             return Ok(Buffer::Heap(v));
@@ -218,15 +220,43 @@ pub enum Dest<'a, E> {
     /// Initialised elements to overwrite (pages of a memory map, a stack slot).
     Slice(&'a mut [E]),
     /// The spare capacity of a new `Vec`, written in place.
-    Uninit(Uninit<'a, E>),
+    Spare(Spare<'a, E>),
 }
 
-impl<E: Send> Output<E> for Dest<'_, E> {
+/// The spare capacity of a new `Vec` as an output: elements written one by one go through the
+/// core's [`Uninit`]; block kernels get each run of work's slots zeroed first — in cache,
+/// just before the kernel overwrites them — and write them as a plain `&mut [E]`, as they
+/// write any buffer. (The core's `Uninit` fills a stack block and copies it; measured on
+/// 10⁶ compositions into warm memory, one thread: 13.1 ns per element against 8.4 for a
+/// buffer written in place.) `filled` is set once every slot has been written.
+pub struct Spare<'a, E> {
+    slots: &'a mut [MaybeUninit<E>],
+    filled: &'a mut bool,
+}
+
+/// `slots` zeroed, as initialised elements.
+fn zeroed<E: bytemuck::Zeroable>(slots: &mut [MaybeUninit<E>]) -> &mut [E] {
+    slots.iter_mut().for_each(|s| {
+        s.write(E::zeroed());
+    });
+    // SAFETY: every element of `slots` was initialised just above, and `MaybeUninit<E>` has
+    // the size and alignment of `E`, so the slice may be viewed as `[E]`.
+    unsafe { &mut *(std::ptr::from_mut::<[MaybeUninit<E>]>(slots) as *mut [E]) }
+}
+
+impl<'a, E: Send> Spare<'a, E> {
+    fn uninit(self) -> Uninit<'a, E> {
+        let Spare { slots, filled } = self;
+        Uninit::new(slots, filled)
+    }
+}
+
+impl<E: Send + bytemuck::Zeroable> Output<E> for Dest<'_, E> {
     fn len(&self) -> usize {
         match self {
             Dest::Append(a) => a.len(),
             Dest::Slice(s) => s.len(),
-            Dest::Uninit(u) => u.len(),
+            Dest::Spare(u) => u.slots.len(),
         }
     }
 
@@ -234,7 +264,7 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.write_each_with(init, f),
             Dest::Slice(s) => s.write_each_with(init, f),
-            Dest::Uninit(u) => u.write_each_with(init, f),
+            Dest::Spare(u) => u.uninit().write_each_with(init, f),
         }
     }
 
@@ -242,7 +272,7 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.write_each_with_from(parallel_from, init, f),
             Dest::Slice(s) => s.write_each_with_from(parallel_from, init, f),
-            Dest::Uninit(u) => u.write_each_with_from(parallel_from, init, f),
+            Dest::Spare(u) => u.uninit().write_each_with_from(parallel_from, init, f),
         }
     }
 
@@ -258,7 +288,16 @@ impl<E: Send> Output<E> for Dest<'_, E> {
         match self {
             Dest::Append(a) => a.write_blocks_with_from(parallel_from, init, fill),
             Dest::Slice(s) => s.write_blocks_with_from(parallel_from, init, fill),
-            Dest::Uninit(u) => u.write_blocks_with_from(parallel_from, init, fill),
+            Dest::Spare(Spare { slots, filled }) => {
+                let chunk = run_length(parallel_from);
+                if slots.len() < parallel_from {
+                    fill(&mut init(), 0, zeroed(slots));
+                } else {
+                    slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| fill(&mut init(), c * chunk, zeroed(part)));
+                }
+                *filled = true;
+                Ok(())
+            }
         }
     }
 }

@@ -39,7 +39,7 @@ pub fn run_length(parallel_from: usize) -> usize {
 }
 
 /// Elements per block of [`Output::write_blocks_from`]'s default and of [`Append`].
-pub const BLOCK: usize = 64;
+pub const BLOCK: usize = 512;
 
 /// One block of results, kept while an output takes them one by one.
 struct Block<O> {
