@@ -290,6 +290,21 @@ def test_broadcasting():
         _ = RigidTransform.random(3, rng=1) * RigidTransform.random(4, rng=1)
 
 
+@pytest.mark.parametrize("inverse", [False, True])
+def test_one_point_in_any_form_is_the_batch_answer(inverse):
+    # one transform and one point take a fast path: lists, tuples and float64 arrays of any
+    # strides give the batch kernel's value, and bad values still get its errors
+    t = RigidTransform.random(rng=3)
+    expected = t.apply(np.array([[1.0, -2.0, 0.5]] * 20), inverse=inverse)[0]
+    strided = np.array([1.0, 9.0, -2.0, 9.0, 0.5, 9.0])[::2]
+    for p in ([1.0, -2.0, 0.5], (1.0, -2.0, 0.5), np.array([1.0, -2.0, 0.5]), strided, [1, -2, 0.5]):
+        np.testing.assert_array_equal(t.apply(p, inverse=inverse), expected)
+    with pytest.raises(ValueError, match=r"RigidTransform.apply: points: has a non-finite"):
+        t.apply(np.array([1.0, np.inf, 0.5]), inverse=inverse)
+    with pytest.raises(ValueError, match=r"RigidTransform.apply: the result overflows .* p = \[1.7e308, 1.7e308, 1.7e308\]"):
+        t.apply(np.full(3, 1.7e308), inverse=inverse)
+
+
 def test_float32_end_to_end():
     xi = np.random.default_rng(13).uniform(-1, 1, size=(5, 6)).astype(np.float32)  # |ω| < π: no wrap
     t = RigidTransform.from_exp_coords(xi)

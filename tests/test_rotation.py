@@ -163,6 +163,26 @@ class TestApply:
         assert abs(sandwich.w) < 1e-15
         np.testing.assert_allclose(sandwich.vector, r.apply(p), atol=1e-15)
 
+    @pytest.mark.parametrize("inverse", [False, True])
+    def test_one_vector_in_any_form_is_the_batch_answer(self, inverse):
+        # one rotation and one vector take a fast path: lists, tuples and float64 arrays of
+        # any strides give the batch kernel's value, and bad values still get its errors
+        r = Rotation.from_rotvec([0.3, -1.2, 2.0])
+        expected = r.apply(np.array([[1.0, -2.0, 0.5]] * 20), inverse=inverse)[0]
+        strided = np.array([1.0, 9.0, -2.0, 9.0, 0.5, 9.0])[::2]
+        readonly = np.array([1.0, -2.0, 0.5])
+        readonly.flags.writeable = False
+        for v in ([1.0, -2.0, 0.5], (1.0, -2.0, 0.5), np.array([1.0, -2.0, 0.5]), strided, readonly, [1, -2, 0.5]):
+            got = r.apply(v, inverse=inverse)
+            assert got.shape == (3,) and got.dtype == np.float64
+            np.testing.assert_array_equal(got, expected)
+        with pytest.raises(ValueError, match=r"Rotation.apply: vectors: has a non-finite component \(NaN or infinity\): \[1.0, NaN, 0.5\]"):
+            r.apply(np.array([1.0, np.nan, 0.5]), inverse=inverse)
+        with pytest.raises(ValueError, match="beyond the largest float"):
+            r.apply(np.array([1.7e308, 1.7e308, 1.7e308]), inverse=inverse)
+        with pytest.raises(TypeError, match="float32"):
+            r.apply(np.array([1.0, 2.0, 3.0], dtype=np.float32), inverse=inverse)
+
     @pytest.mark.parametrize(
         "rshape, vshape, out",
         [((), (3,), (3,)), ((), (7, 3), (7, 3)), ((7,), (3,), (7, 3)), ((7,), (7, 3), (7, 3)), ((3, 1), (4, 3), (3, 4, 3)), ((2,), (0, 1, 3), (0, 2, 3))],

@@ -224,15 +224,19 @@ pub enum Dest<'a, E> {
 }
 
 /// The spare capacity of a new `Vec` as an output: elements written one by one go through the
-/// core's [`Uninit`]; block kernels get each run of work's slots zeroed first — in cache,
-/// just before the kernel overwrites them — and write them as a plain `&mut [E]`, as they
-/// write any buffer. (The core's `Uninit` fills a stack block and copies it; measured on
+/// core's [`Uninit`]; block kernels get the slots a piece at a time ([`PIECE_BYTES`]), zeroed
+/// just before the kernel overwrites them (so in L1), and write them as a plain `&mut [E]`,
+/// as they write any buffer. (The core's `Uninit` fills a stack block and copies it; measured on
 /// 10⁶ compositions into warm memory, one thread: 13.1 ns per element against 8.4 for a
 /// buffer written in place.) `filled` is set once every slot has been written.
 pub struct Spare<'a, E> {
     slots: &'a mut [MaybeUninit<E>],
     filled: &'a mut bool,
 }
+
+/// The bytes of a [`Spare`] zeroed at a time, just before a block kernel writes them: well
+/// inside a level-1 data cache (32–48 KiB).
+const PIECE_BYTES: usize = 16 * 1024;
 
 /// `slots` zeroed, as initialised elements.
 fn zeroed<E: bytemuck::Zeroable>(slots: &mut [MaybeUninit<E>]) -> &mut [E] {
@@ -289,11 +293,21 @@ impl<E: Send + bytemuck::Zeroable> Output<E> for Dest<'_, E> {
             Dest::Append(a) => a.write_blocks_with_from(parallel_from, init, fill),
             Dest::Slice(s) => s.write_blocks_with_from(parallel_from, init, fill),
             Dest::Spare(Spare { slots, filled }) => {
+                // each run of work piece by piece: a piece zeroed stays in L1 for the kernel
+                // that overwrites it (a whole run zeroed first was a quarter of a 10⁶-element
+                // Quaternion product: an extra pass through L2 or memory)
+                let piece = PIECE_BYTES.div_ceil(size_of::<E>().max(1));
+                let run = |base: usize, part: &mut [MaybeUninit<E>]| {
+                    let mut state = init();
+                    for (k, slots) in part.chunks_mut(piece).enumerate() {
+                        fill(&mut state, base + k * piece, zeroed(slots));
+                    }
+                };
                 let chunk = run_length(parallel_from);
                 if slots.len() < parallel_from {
-                    fill(&mut init(), 0, zeroed(slots));
+                    run(0, slots);
                 } else {
-                    slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| fill(&mut init(), c * chunk, zeroed(part)));
+                    slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
                 }
                 *filled = true;
                 Ok(())

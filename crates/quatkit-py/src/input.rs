@@ -236,10 +236,11 @@ pub fn lead(shape: &[usize], tail: &[usize], what: &str) -> PyResult<Vec<usize>>
     }
 }
 
-/// The `K` numbers of a list or tuple of exactly `K` Python floats (the single-call fast
-/// path, ~0.1 µs cheaper than NumPy's conversion); `None` for anything else, which the
-/// general path converts or rejects.
-pub fn float_list<const K: usize>(obj: &Bound<'_, PyAny>) -> Option<[f64; K]> {
+/// The `K` numbers of a list or tuple of exactly `K` Python floats, or of a one-dimensional
+/// float64 ndarray of length `K` (the single-call fast path: ~0.1 µs cheaper than NumPy's
+/// conversion and the batch machinery); `None` for anything else, which the general path
+/// converts or rejects.
+pub fn small_floats<const K: usize>(obj: &Bound<'_, PyAny>) -> Option<[f64; K]> {
     let value = |item: Bound<'_, PyAny>| item.cast_exact::<PyFloat>().ok().map(|f| f.value());
     let mut out = [0.0; K];
     if let Ok(list) = obj.cast_exact::<PyList>() {
@@ -256,10 +257,24 @@ pub fn float_list<const K: usize>(obj: &Bound<'_, PyAny>) -> Option<[f64; K]> {
         for (slot, item) in out.iter_mut().zip(tuple.iter()) {
             *slot = value(item)?;
         }
+    } else if let Ok(array) = obj.cast::<numpy::PyArray1<f64>>() {
+        // any strides: `get_owned` reads through them (a copy of each value, no borrow)
+        if array.len() != K {
+            return None;
+        }
+        for (i, slot) in out.iter_mut().enumerate() {
+            *slot = array.get_owned(i)?;
+        }
     } else {
         return None;
     }
     Some(out)
+}
+
+/// `true` when every value is finite (the fast paths' check; the general path names the
+/// element that is not).
+pub fn all_finite(values: &[f64]) -> bool {
+    values.iter().all(|v| v.is_finite())
 }
 
 /// A real number — Python `int`/`float`/`bool` or a NumPy real scalar — if `obj` is one.

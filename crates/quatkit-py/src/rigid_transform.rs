@@ -9,7 +9,7 @@ use crate::array_base::ArrayClass;
 use crate::broadcast::{pair, triple};
 use crate::buffer::Dest;
 use crate::errors::{internal, vec_with_capacity};
-use crate::input::{any_floats, check_finite, dtype_arg, float_list, floats, param, Floats, Precision};
+use crate::input::{all_finite, any_floats, check_finite, dtype_arg, small_floats, floats, param, Floats, Precision};
 use crate::output::{array, batch, bools, compute_one};
 use crate::rotation::{optional_shape, reals_arg, rotation_data, seed_from, PyRotation};
 use crate::storage::{Batch, Data, Elem, Transforms};
@@ -235,7 +235,7 @@ impl PyRigidTransform {
     fn from_exp_coords(py: Python<'_>, xi: &Bound<'_, PyAny>) -> PyResult<Self> {
         const WHAT: &str = "RigidTransform.from_exp_coords: xi";
         // fast path: one vector given as a list or tuple of floats
-        if let Some(v) = float_list::<6>(xi) {
+        if let Some(v) = small_floats::<6>(xi) {
             check_finite(&v, 6, &[], WHAT)?;
             return Ok(PyRigidTransform::from(Batch::one(compute_one(WHAT, |o| rigid::from_exp_coords(&[v], o))?)));
         }
@@ -355,12 +355,15 @@ impl PyRigidTransform {
     fn apply<'py>(&self, py: Python<'py>, points: &Bound<'py, PyAny>, #[pyo3(from_py_with = param::inverse)] inverse: bool) -> PyResult<Bound<'py, PyAny>> {
         const CTX: &str = "RigidTransform.apply";
         const WHAT: &str = "RigidTransform.apply: points";
-        // fast path: one float64 transform, one point given as a list or tuple of floats
-        if let (Data::F64(b), Some(p)) = (&self.data, float_list::<3>(points)) {
-            if let Some(t) = b.single() {
-                check_finite(&p, 3, &[], WHAT)?;
-                let out = compute_one(CTX, |o| if inverse { rigid::apply_inverse(&[t], &[p], o) } else { rigid::apply(&[t], &[p], o) })?;
-                return Ok(PyArray1::from_slice(py, &out).into_any());
+        // fast path: one float64 transform and one finite point (three floats in a list, tuple
+        // or ndarray), the core's method (as the batch kernel's scalar reference); anything
+        // else, or a result beyond the largest float, takes the general path and its errors
+        if let (Data::F64(b), Some(p)) = (&self.data, small_floats::<3>(points)) {
+            if let (Some(t), true) = (b.single(), all_finite(&p)) {
+                let out = if inverse { xf(t).apply_inverse(p) } else { xf(t).apply(p) };
+                if all_finite(&out) {
+                    return Ok(PyArray1::from_slice(py, &out).into_any());
+                }
             }
         }
         fn typed<'py, T: Elem>(py: Python<'py>, b: &Batch<T, 7>, points: &Bound<'py, PyAny>, inverse: bool) -> PyResult<Bound<'py, PyAny>> {

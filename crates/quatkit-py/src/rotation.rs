@@ -8,8 +8,8 @@ use crate::array_base::ArrayClass;
 use crate::buffer::Dest;
 use crate::broadcast::{pair, triple};
 use crate::errors::{internal, mixed_precision, vec_with_capacity};
-use crate::input::{radians, any_floats, check_finite, dtype_arg, float_list, floats, param, shape_arg, Floats, Precision, Reals};
-use crate::output::{array, bools, compute_one, quats, reals};
+use crate::input::{all_finite, radians, any_floats, check_finite, dtype_arg, small_floats, floats, param, shape_arg, Floats, Precision, Reals};
+use crate::output::{array, bools, quats, reals};
 use crate::quaternion::PyQuaternion;
 use crate::storage::{Batch, Elem, Quats};
 use crate::{array_methods, dispatch, dispatch_floats};
@@ -507,12 +507,15 @@ impl PyRotation {
     fn apply<'py>(&self, py: Python<'py>, vectors: &Bound<'py, PyAny>, #[pyo3(from_py_with = param::inverse)] inverse: bool) -> PyResult<Bound<'py, PyAny>> {
         const CTX: &str = "Rotation.apply";
         const WHAT: &str = "Rotation.apply: vectors";
-        // fast path: one float64 rotation, one vector given as a list or tuple of floats
-        if let (Quats::F64(b), Some(p)) = (&self.data, float_list::<3>(vectors)) {
-            if let Some(q) = b.single() {
-                check_finite(&p, 3, &[], WHAT)?;
-                let out = compute_one(CTX, |o| if inverse { batch::apply_inverse(&[q], &[p], o) } else { batch::apply(&[q], &[p], o) })?;
-                return Ok(PyArray1::from_slice(py, &out).into_any());
+        // fast path: one float64 rotation and one finite vector (three floats in a list, tuple or
+        // ndarray), the core's method (as the batch kernel's scalar reference); anything else,
+        // or a result beyond the largest float, takes the general path and its errors
+        if let (Quats::F64(b), Some(p)) = (&self.data, small_floats::<3>(vectors)) {
+            if let (Some(q), true) = (b.single(), all_finite(&p)) {
+                let out = if inverse { rot(q).apply_inverse(p) } else { rot(q).apply(p) };
+                if all_finite(&out) {
+                    return Ok(PyArray1::from_slice(py, &out).into_any());
+                }
             }
         }
         fn typed<'py, T: Elem>(py: Python<'py>, b: &Batch<T>, vectors: &Bound<'py, PyAny>, inverse: bool) -> PyResult<Bound<'py, PyAny>> {

@@ -174,3 +174,26 @@ for_f32_and_f64! {
         flips in prop::collection::vec(any::<bool>(), 20),
     );
 }
+
+/// The batch form is the scalar method, element by element, for every one of the 24 sequences;
+/// a non-finite angle is the scalar method's error at the lowest such element.
+#[test]
+fn batch_euler_is_the_scalar_method() {
+    use quatkit::batch;
+    use quatkit::convert::euler::EulerSequence;
+    let angles: Vec<f64> = (0..3 * 40).map(|k| (k as f64 * 0.737).sin() * 4.0).collect();
+    for name in SEQUENCES {
+        let seq = EulerSequence::parse(name).unwrap();
+        let mut out = vec![[0.0; 4]; 40];
+        batch::from_euler(seq, &angles, &mut out[..]).unwrap();
+        for (i, q) in out.iter().enumerate() {
+            assert_eq!(*q, Rotation::from_euler_seq(seq, &angles[3 * i..3 * i + 3]).unwrap().to_array(), "{name} element {i}");
+        }
+        let mut bad = angles.clone();
+        bad[3 * 7 + 1] = f64::NAN;
+        bad[3 * 9] = f64::INFINITY;
+        let err = batch::from_euler(seq, &bad, &mut out[..]).unwrap_err();
+        assert_eq!(err.index(), Some(7));
+        assert_eq!(err, Rotation::from_euler_seq(seq, &bad[21..24]).unwrap_err().at(7));
+    }
+}

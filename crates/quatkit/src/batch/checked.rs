@@ -16,12 +16,19 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 pub(crate) trait AllFinite: Copy {
     /// `true` when every component is finite.
     fn all_finite(&self) -> bool;
+    /// The same answer without a branch (`|c| ≤ max` for every component, combined with `&`):
+    /// a loop over a block of results tests them all in vector registers.
+    fn all_finite_flag(&self) -> bool;
 }
 
 impl<T: Real> AllFinite for T {
     #[inline]
     fn all_finite(&self) -> bool {
         self.is_finite()
+    }
+    #[inline]
+    fn all_finite_flag(&self) -> bool {
+        self.abs() <= T::max_value()
     }
 }
 
@@ -32,6 +39,10 @@ impl<T: Real, const N: usize> AllFinite for [T; N] {
         // the common case), the components only when it fails
         let s = self.iter().fold(T::zero(), |s, &c| s + c);
         s.is_finite() || self.iter().all(|c| c.is_finite())
+    }
+    #[inline]
+    fn all_finite_flag(&self) -> bool {
+        self.iter().fold(true, |ok, c| ok & c.all_finite_flag())
     }
 }
 
@@ -71,6 +82,43 @@ impl FirstBad {
     }
 }
 
+/// Writes `out` by blocks, `fill(start, block)` computing elements `start ..` and returning
+/// whether all of them are finite (tested without a branch, [`AllFinite::all_finite_flag`],
+/// as they are computed), and notes in `bad` the first element of a block for which
+/// `overflowed(i, &result)` holds; only a block with a non-finite result is searched.
+fn fill_checked<O>(
+    out: impl Output<O>,
+    bad: &FirstBad,
+    fill: impl Fn(usize, &mut [O]) -> bool + Sync + Send,
+    overflowed: impl Fn(usize, &O) -> bool + Sync + Send,
+) -> Result<(), Error>
+where
+    O: AllFinite + Default + Send,
+{
+    out.write_blocks_from(super::output::PARALLEL_THRESHOLD, |start, block| {
+        if !fill(start, block) {
+            if let Some(j) = block.iter().zip(start..).position(|(r, i)| overflowed(i, r)) {
+                bad.note(start + j);
+            }
+        }
+    })
+}
+
+/// `*o = r`, and `ok` and-ed with `r`'s finiteness (no branch).
+#[inline(always)]
+fn put<O: AllFinite>(o: &mut O, r: O, ok: bool) -> bool {
+    *o = r;
+    ok & r.all_finite_flag()
+}
+
+/// Elements `start .. start + len` of an input that is not broadcast. (The callers test
+/// for a broadcast input, `len() == 1`, once per block rather than once per element, so
+/// that each loop runs over plain slices and vectorises.)
+#[inline(always)]
+fn run_of<A>(data: &[A], start: usize, len: usize) -> &[A] {
+    &data[start..start + len]
+}
+
 /// `out[i] = f(a[i])`; the first `i` whose result is not finite although `a[i]` is, is
 /// `overflow(a[i])` at `i`.
 pub(crate) fn map1_finite<A, O>(
@@ -81,19 +129,20 @@ pub(crate) fn map1_finite<A, O>(
 ) -> Result<(), Error>
 where
     A: AllFinite + Sync,
-    O: AllFinite + Send,
+    O: AllFinite + Default + Send,
 {
     let (name, a) = a;
     check_len(name, a, out.len())?;
     let bad = FirstBad::new();
-    out.write_each(|i| {
-        let x = at(a, i);
-        let r = f(x);
-        if !r.all_finite() && x.all_finite() {
-            bad.note(i);
+    let fill = |start: usize, block: &mut [O]| {
+        let m = block.len();
+        if a.len() == 1 {
+            block.fill(f(a[0]));
+            return block[0].all_finite_flag();
         }
-        r
-    })?;
+        block.iter_mut().zip(run_of(a, start, m)).fold(true, |ok, (o, &x)| put(o, f(x), ok))
+    };
+    fill_checked(out, &bad, fill, |i, r| !r.all_finite() && at(a, i).all_finite())?;
     match bad.get() {
         None => Ok(()),
         Some(i) => Err(overflow(at(a, i)).at(i)),
@@ -112,21 +161,26 @@ pub(crate) fn map2_finite<A, B, O>(
 where
     A: AllFinite + Sync,
     B: AllFinite + Sync,
-    O: AllFinite + Send,
+    O: AllFinite + Default + Send,
 {
     let ((na, a), (nb, b)) = (a, b);
     let n = out.len();
     check_len(na, a, n)?;
     check_len(nb, b, n)?;
     let bad = FirstBad::new();
-    out.write_each(|i| {
-        let (x, y) = (at(a, i), at(b, i));
-        let r = f(x, y);
-        if !r.all_finite() && x.all_finite() && y.all_finite() {
-            bad.note(i);
+    let fill = |start: usize, block: &mut [O]| {
+        let m = block.len();
+        match (a.len() == 1, b.len() == 1) {
+            (true, true) => {
+                block.fill(f(a[0], b[0]));
+                block[0].all_finite_flag()
+            }
+            (true, false) => block.iter_mut().zip(run_of(b, start, m)).fold(true, |ok, (o, &y)| put(o, f(a[0], y), ok)),
+            (false, true) => block.iter_mut().zip(run_of(a, start, m)).fold(true, |ok, (o, &x)| put(o, f(x, b[0]), ok)),
+            (false, false) => block.iter_mut().zip(run_of(a, start, m).iter().zip(run_of(b, start, m))).fold(true, |ok, (o, (&x, &y))| put(o, f(x, y), ok)),
         }
-        r
-    })?;
+    };
+    fill_checked(out, &bad, fill, |i, r| !r.all_finite() && at(a, i).all_finite() && at(b, i).all_finite())?;
     match bad.get() {
         None => Ok(()),
         Some(i) => Err(overflow(at(a, i), at(b, i)).at(i)),
@@ -158,5 +212,10 @@ mod tests {
         let e = map2_finite(("x", &x[..2]), ("y", &[1.0]), &mut out, |v, s| v * s, |v, _| overflow(v)).unwrap_err();
         assert_eq!(e, Error::LengthMismatch { what: "x", expected: n, found: 2 });
         assert!([1e308f64, 1e308, 0.0].all_finite() && ![1e308f64, f64::INFINITY].all_finite());
+        // a NaN input earlier in the same block is passed through, the overflow after it found
+        let y = [1.0, f64::NAN, 2.0, 1e308, 1e308];
+        let err = map1_finite(("y", &y), &mut [0.0; 5], |v| v * 10.0, overflow).unwrap_err();
+        assert_eq!(err.index(), Some(3));
+        assert!([f64::MAX, -f64::MAX].all_finite_flag() && ![0.0, f64::NAN].all_finite_flag() && !f64::NEG_INFINITY.all_finite_flag());
     }
 }

@@ -2,6 +2,7 @@
 //! parameters, Gibbs vectors, shortest arcs, and the mean of groups of rotations.
 //! Conventions and errors as in the [parent module](super).
 
+use super::checked::AllFinite;
 use super::kernel::{map1, try_map1, try_map2, try_map_index};
 use crate::convert::euler::EulerSequence;
 use super::output::Output;
@@ -26,7 +27,15 @@ pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: impl Output<[T
     if angles.len() != n * out.len() {
         return Err(Error::LengthMismatch { what: "Euler angles", expected: n * out.len(), found: angles.len() });
     }
-    try_map_index(out, |i| Ok(Rotation::from_euler_seq(seq, &angles[i * n..(i + 1) * n])?.to_array()))
+    // the angles checked once, by a branch-free pass (the element searched for only on
+    // failure, its error the scalar method's), then no `Result` per element
+    if !angles.chunks(256).all(|c| c.iter().fold(true, |ok, a| ok & a.all_finite_flag())) {
+        let e = angles.iter().position(|a| !a.is_finite()).unwrap_or(0) / n.max(1);
+        if let Err(err) = Rotation::from_euler_seq(seq, &angles[e * n..(e + 1) * n]) {
+            return Err(err.at(e));
+        }
+    }
+    out.write_each(|i| Rotation::from_checked_euler(seq, &angles[i * n..(i + 1) * n]).to_array())
 }
 
 /// `out[i]` = the Euler angles of `q[i]` for the 3-axis `seq` ([`Rotation::to_euler_seq`]).

@@ -138,6 +138,23 @@ fn axis_rotation<T: Real>(axis: u8, angle: T) -> Quaternion<T> {
     Quaternion::from_array(q)
 }
 
+/// `q (c + s e_k)` (`on_right`) or `(c + s e_k) q`: the Hamilton product with the rotation
+/// about coordinate axis `k` whose half-angle has cosine `c` and sine `s`. With `q = [w, v]`
+/// and `(i, j, k)` cyclic, `v × e_k = v_j e_i − v_i e_j` (and `e_k × v` its negative), so
+/// `q (c + s e_k) = [c w − s v_k, c v + s w e_k + s v × e_k]`: 8 multiplications instead of
+/// the 16 of a full product, whose other terms are exact zeros.
+#[inline]
+fn times_axis<T: Real>(q: Quaternion<T>, k: usize, c: T, s: T, on_right: bool) -> Quaternion<T> {
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let v = [q.x, q.y, q.z];
+    let cross = if on_right { s } else { -s };
+    let mut out = [T::zero(); 3];
+    out[k] = c * v[k] + s * q.w;
+    out[i] = c * v[i] + cross * v[j];
+    out[j] = c * v[j] - cross * v[i];
+    Quaternion::new(c * q.w - s * v[k], out[0], out[1], out[2])
+}
+
 /// `x` wrapped into `(−π, π]`, for `x ∈ (−3π, 3π]`, subtracting 2π in two parts so that no
 /// rounding of 2π is added.
 #[inline]
@@ -186,13 +203,24 @@ impl<T: Real> Rotation<T> {
             });
         }
         check_finite("from_euler", angles)?;
-        let mut q = Quaternion::identity();
-        for (&axis, &a) in seq.axes().iter().zip(angles) {
-            let step = axis_rotation(axis, a);
+        Ok(Rotation::from_checked_euler(seq, angles))
+    }
+
+    /// [`from_euler_seq`](Self::from_euler_seq) for angles already checked: `seq.len()` of
+    /// them, all finite (the batch form checks a whole batch once, and then needs no `Result`
+    /// per element).
+    #[inline]
+    pub(crate) fn from_checked_euler(seq: EulerSequence, angles: &[T]) -> Self {
+        let Some((&first, rest)) = seq.axes().split_first() else {
+            return Rotation::identity();
+        };
+        let mut q = axis_rotation(first, angles[0]);
+        for (&axis, &a) in rest.iter().zip(&angles[1..]) {
+            let (s, c) = (a * T::lit(0.5)).sin_cos();
             // intrinsic: each new rotation about a moved axis multiplies on the right
-            q = if seq.intrinsic { q * step } else { step * q };
+            q = times_axis(q, usize::from(axis), c, s, seq.intrinsic);
         }
-        Ok(Rotation::from_product(q))
+        Rotation::from_product(q)
     }
 
     /// The Euler angles of the rotation for a 3-axis sequence, by the direct method of
