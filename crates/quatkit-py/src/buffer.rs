@@ -16,7 +16,7 @@
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
 use pyo3::prelude::*;
-use quatkit::batch::{run_length, Append, Output, Uninit};
+use quatkit::batch::{run_length, Append, Output, Slots, Uninit};
 use rayon::prelude::*;
 use std::mem::MaybeUninit;
 use quatkit::Error;
@@ -223,8 +223,8 @@ pub enum Dest<'a, E> {
     Spare(Spare<'a, E>),
 }
 
-/// The spare capacity of a new `Vec` as an output: elements written one by one go through the
-/// core's [`Uninit`]; block kernels get the slots a piece at a time ([`PIECE_BYTES`]), zeroed
+/// The spare capacity of a new `Vec` as an output: elements written one by one, and runs of
+/// [`Slots`], go through the core's [`Uninit`] (written directly); block kernels get the slots a piece at a time ([`PIECE_BYTES`]), zeroed
 /// just before the kernel overwrites them (so in L1), and write them as a plain `&mut [E]`,
 /// as they write any buffer. (The core's `Uninit` fills a stack block and copies it; measured on
 /// 10⁶ compositions into warm memory, one thread: 13.1 ns per element against 8.4 for a
@@ -312,6 +312,18 @@ impl<E: Send + bytemuck::Zeroable> Output<E> for Dest<'_, E> {
                 *filled = true;
                 Ok(())
             }
+        }
+    }
+
+    fn write_slots_from(self, parallel_from: usize, fill: impl Fn(usize, &mut Slots<'_, E>) + Sync + Send) -> Result<(), Error>
+    where
+        E: Copy + Default,
+    {
+        match self {
+            Dest::Append(a) => a.write_slots_from(parallel_from, fill),
+            Dest::Slice(s) => s.write_slots_from(parallel_from, fill),
+            // written in place, with no zeroing first
+            Dest::Spare(u) => u.uninit().write_slots_from(parallel_from, fill),
         }
     }
 }

@@ -7,7 +7,7 @@
 //! Broadcasting and length errors are those of the other kernels: an input of length 1 is
 //! broadcast, any other length must be the output's ([`Error::LengthMismatch`]).
 
-use super::output::Output;
+use super::output::{Output, Slots};
 use crate::error::Error;
 use crate::real::Real;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -82,38 +82,33 @@ impl FirstBad {
     }
 }
 
-/// Writes `out` by blocks, `fill(start, block)` computing elements `start ..` and returning
-/// whether all of them are finite (tested without a branch, [`AllFinite::all_finite_flag`],
-/// as they are computed), and notes in `bad` the first element of a block for which
-/// `overflowed(i, &result)` holds; only a block with a non-finite result is searched.
+/// Writes `out` by runs of [`Slots`], `fill(start, slots)` writing elements `start ..` and
+/// returning whether all of them are finite (tested without a branch, as they are written),
+/// and notes in `bad` the first element `i` of a run for which `overflowed(i)` holds; only a
+/// run with a non-finite result is searched (`overflowed` recomputes the element: failures
+/// are rare and the results are not read back).
 fn fill_checked<O>(
     out: impl Output<O>,
     bad: &FirstBad,
-    fill: impl Fn(usize, &mut [O]) -> bool + Sync + Send,
-    overflowed: impl Fn(usize, &O) -> bool + Sync + Send,
+    fill: impl Fn(usize, &mut Slots<'_, O>) -> bool + Sync + Send,
+    overflowed: impl Fn(usize) -> bool + Sync + Send,
 ) -> Result<(), Error>
 where
     O: AllFinite + Default + Send,
 {
-    out.write_blocks_from(super::output::PARALLEL_THRESHOLD, |start, block| {
-        if !fill(start, block) {
-            if let Some(j) = block.iter().zip(start..).position(|(r, i)| overflowed(i, r)) {
-                bad.note(start + j);
+    out.write_slots_from(super::output::PARALLEL_THRESHOLD, |start, slots| {
+        let m = slots.len();
+        if !fill(start, slots) {
+            if let Some(i) = (start..start + m).find(|&i| overflowed(i)) {
+                bad.note(i);
             }
         }
     })
 }
 
-/// `*o = r`, and `ok` and-ed with `r`'s finiteness (no branch).
-#[inline(always)]
-fn put<O: AllFinite>(o: &mut O, r: O, ok: bool) -> bool {
-    *o = r;
-    ok & r.all_finite_flag()
-}
-
 /// Elements `start .. start + len` of an input that is not broadcast. (The callers test
-/// for a broadcast input, `len() == 1`, once per block rather than once per element, so
-/// that each loop runs over plain slices and vectorises.)
+/// for a broadcast input, `len() == 1`, once per run rather than once per element, so that
+/// each loop runs over plain slices and vectorises.)
 #[inline(always)]
 fn run_of<A>(data: &[A], start: usize, len: usize) -> &[A] {
     &data[start..start + len]
@@ -134,15 +129,16 @@ where
     let (name, a) = a;
     check_len(name, a, out.len())?;
     let bad = FirstBad::new();
-    let fill = |start: usize, block: &mut [O]| {
-        let m = block.len();
+    let finite = |r: &O| r.all_finite_flag();
+    let fill = |start: usize, slots: &mut Slots<'_, O>| {
+        let m = slots.len();
         if a.len() == 1 {
-            block.fill(f(a[0]));
-            return block[0].all_finite_flag();
+            slots.write_from(std::iter::repeat_n(f(a[0]), m), finite)
+        } else {
+            slots.write_from(run_of(a, start, m).iter().map(|&x| f(x)), finite)
         }
-        block.iter_mut().zip(run_of(a, start, m)).fold(true, |ok, (o, &x)| put(o, f(x), ok))
     };
-    fill_checked(out, &bad, fill, |i, r| !r.all_finite() && at(a, i).all_finite())?;
+    fill_checked(out, &bad, fill, |i| !f(at(a, i)).all_finite() && at(a, i).all_finite())?;
     match bad.get() {
         None => Ok(()),
         Some(i) => Err(overflow(at(a, i)).at(i)),
@@ -168,19 +164,21 @@ where
     check_len(na, a, n)?;
     check_len(nb, b, n)?;
     let bad = FirstBad::new();
-    let fill = |start: usize, block: &mut [O]| {
-        let m = block.len();
+    let finite = |r: &O| r.all_finite_flag();
+    let fill = |start: usize, slots: &mut Slots<'_, O>| {
+        let m = slots.len();
         match (a.len() == 1, b.len() == 1) {
-            (true, true) => {
-                block.fill(f(a[0], b[0]));
-                block[0].all_finite_flag()
-            }
-            (true, false) => block.iter_mut().zip(run_of(b, start, m)).fold(true, |ok, (o, &y)| put(o, f(a[0], y), ok)),
-            (false, true) => block.iter_mut().zip(run_of(a, start, m)).fold(true, |ok, (o, &x)| put(o, f(x, b[0]), ok)),
-            (false, false) => block.iter_mut().zip(run_of(a, start, m).iter().zip(run_of(b, start, m))).fold(true, |ok, (o, (&x, &y))| put(o, f(x, y), ok)),
+            (true, true) => slots.write_from(std::iter::repeat_n(f(a[0], b[0]), m), finite),
+            (true, false) => slots.write_from(run_of(b, start, m).iter().map(|&y| f(a[0], y)), finite),
+            (false, true) => slots.write_from(run_of(a, start, m).iter().map(|&x| f(x, b[0])), finite),
+            (false, false) => slots.write_from(run_of(a, start, m).iter().zip(run_of(b, start, m)).map(|(&x, &y)| f(x, y)), finite),
         }
     };
-    fill_checked(out, &bad, fill, |i, r| !r.all_finite() && at(a, i).all_finite() && at(b, i).all_finite())?;
+    let overflowed = |i: usize| {
+        let (x, y) = (at(a, i), at(b, i));
+        !f(x, y).all_finite() && x.all_finite() && y.all_finite()
+    };
+    fill_checked(out, &bad, fill, overflowed)?;
     match bad.get() {
         None => Ok(()),
         Some(i) => Err(overflow(at(a, i), at(b, i)).at(i)),
@@ -217,5 +215,31 @@ mod tests {
         let err = map1_finite(("y", &y), &mut [0.0; 5], |v| v * 10.0, overflow).unwrap_err();
         assert_eq!(err.index(), Some(3));
         assert!([f64::MAX, -f64::MAX].all_finite_flag() && ![0.0, f64::NAN].all_finite_flag() && !f64::NEG_INFINITY.all_finite_flag());
+    }
+
+    #[test]
+    fn every_output_gets_the_same_values_and_errors() {
+        use super::super::output::Uninit;
+        let n = PARALLEL_THRESHOLD + 77;
+        let x: Vec<f64> = (0..n).map(|i| i as f64 - 3.5).collect();
+        let overflow = |v: f64| Error::Overflow { what: "t", value: format!("{v:e}") };
+        for y in [&x[..], &[2.5][..]] {
+            let mut slice = vec![0.0; n];
+            map2_finite(("x", &x), ("y", y), &mut slice[..], |a, b| a * b, |a, _| overflow(a)).unwrap();
+            let mut appended = Vec::new();
+            map2_finite(("x", &x), ("y", y), Append::new(&mut appended, n), |a, b| a * b, |a, _| overflow(a)).unwrap();
+            let mut spare: Vec<f64> = Vec::with_capacity(n);
+            let mut filled = false;
+            map2_finite(("x", &x), ("y", y), Uninit::new(&mut spare.spare_capacity_mut()[..n], &mut filled), |a, b| a * b, |a, _| overflow(a)).unwrap();
+            assert!(filled);
+            assert_eq!(slice, appended);
+            assert!(slice.iter().enumerate().all(|(i, v)| *v == x[i] * y[if y.len() == 1 { 0 } else { i }]));
+        }
+        let mut big = x.clone();
+        big[n - 3] = 1e308;
+        let mut spare: Vec<f64> = Vec::with_capacity(n);
+        let mut filled = false;
+        let err = map1_finite(("x", &big), Uninit::new(&mut spare.spare_capacity_mut()[..n], &mut filled), |v| v * 10.0, overflow).unwrap_err();
+        assert_eq!(err.index(), Some(n - 3));
     }
 }

@@ -20,6 +20,7 @@
 //! # Ok::<(), quatkit::Error>(())
 //! ```
 
+pub use super::slots::Slots;
 use crate::error::Error;
 use rayon::prelude::*;
 use std::mem::MaybeUninit;
@@ -140,6 +141,27 @@ pub trait Output<O: Send> {
     {
         let n = self.len();
         self.write_each_with_from(parallel_from, || (init(), Block::new()), |(state, block), i| block.get(i, n, |start, part| fill(state, start, part)))
+    }
+
+    /// Writes every element by runs of [`Slots`]: `fill(start, slots)` writes elements
+    /// `start .. start + slots.len()` with [`Slots::write_from`] (any slot it leaves is set to
+    /// `O::default()`), on rayon's threads from `parallel_from` elements on. Uninitialised
+    /// outputs ([`Uninit`]) hand out their slots as they are — no zero fill, no block copied
+    /// out; the default (for the other outputs) hands out the blocks of
+    /// [`write_blocks_from`](Self::write_blocks_from).
+    ///
+    /// # Errors
+    /// As [`write_each_with`](Self::write_each_with).
+    fn write_slots_from(self, parallel_from: usize, fill: impl Fn(usize, &mut Slots<'_, O>) + Sync + Send) -> Result<(), Error>
+    where
+        Self: Sized,
+        O: Copy + Default,
+    {
+        self.write_blocks_from(parallel_from, |start, block| {
+            let mut slots = Slots::init(block);
+            fill(start, &mut slots);
+            slots.finish();
+        })
     }
 
     /// Writes `f(i)` to element `i` for every `i < len()` (see [`write_each_with`](Self::write_each_with)).
@@ -396,6 +418,26 @@ impl<O: Send> Output<O> for Uninit<'_, O> {
                     o.write(*v);
                 });
             }
+        };
+        let chunk = run_length(parallel_from);
+        if self.slots.len() < parallel_from {
+            run(0, self.slots);
+        } else {
+            self.slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
+        }
+        *self.filled = true;
+        Ok(())
+    }
+
+    fn write_slots_from(self, parallel_from: usize, fill: impl Fn(usize, &mut Slots<'_, O>) + Sync + Send) -> Result<(), Error>
+    where
+        O: Copy + Default,
+    {
+        // `finish` initialises whatever `fill` did not write: every slot is written
+        let run = |base: usize, part: &mut [MaybeUninit<O>]| {
+            let mut slots = Slots::uninit(part);
+            fill(base, &mut slots);
+            slots.finish();
         };
         let chunk = run_length(parallel_from);
         if self.slots.len() < parallel_from {
