@@ -11,8 +11,9 @@ use pulp::Simd;
 
 /// Lanes of one float type: `f32` and `f64` (sealed; a supertrait of [`crate::Real`]).
 pub trait Lanes: Copy + Default + PartialOrd + Send + Sync + 'static {
-    /// A register of this float type for the instruction set `S`.
-    type Reg<S: Simd>: Copy + Send + Sync;
+    /// A register of this float type for the instruction set `S` (plain data: the record
+    /// transposes reinterpret it as the intrinsics' register type).
+    type Reg<S: Simd>: Copy + Send + Sync + pulp::bytemuck::Pod;
     /// A lane mask of the same width.
     type Mask<S: Simd>: Copy;
     /// The number of lanes of `S`'s register.

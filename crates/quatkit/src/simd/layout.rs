@@ -1,12 +1,14 @@
-//! Array-of-structures records (`[T; 4]` quaternions, `[T; 3]` vectors, 3×3 matrices, plain
-//! `T`) to structure-of-arrays registers and back: [`Elem::load`] turns `lanes` records into
-//! one register per field, [`Elem::store`] the reverse, lane `j` holding record `j`. Fields
-//! are gathered through a small stack array indexed by constants, which the compiler turns
-//! into register inserts and shuffles. (pulp's in-register 4-way transpose is not used: for
-//! some widths it leaves records in its own lane order, which every other shape would then
-//! have to follow.)
+//! Array-of-structures records (`[T; 4]` quaternions, `[T; 3]` vectors, `[T; 6]`, `[T; 7]`
+//! transforms, 3×3 matrices, plain `T`) to structure-of-arrays registers and back:
+//! [`Elem::load`] turns `lanes` records into one register per field, [`Elem::store`] the
+//! reverse, lane `j` holding record `j` for every shape. On AVX-512 and AVX2 the records
+//! move as whole registers transposed in registers ([`super::transpose`]); elsewhere (NEON)
+//! each field is gathered through a small stack array indexed by constants. (pulp's own
+//! in-register 4-way transpose is not used: for some widths it leaves records in its own lane
+//! order, which every other shape would then have to follow.)
 
 use super::lanes::{Lanes, V};
+use super::transpose;
 use crate::convert::matrix::Matrix3;
 use pulp::Simd;
 
@@ -39,9 +41,12 @@ fn gather<S: Simd, T: Lanes, const N: usize>(s: S, xs: &[[T; N]], c: usize) -> V
     V::wrap(s, T::load(s, &buf[..n]))
 }
 
-/// Every register of a record, gathered.
+/// Every register of a record: transposed in registers, or gathered.
 #[inline(always)]
 fn gather_all<S: Simd, T: Lanes, const N: usize>(s: S, xs: &[[T; N]]) -> [V<S, T>; N] {
+    if let Some(r) = transpose::load::<S, T, N>(s, xs.as_flattened()) {
+        return r;
+    }
     let mut r = [V::k(s, 0.0); N];
     for (c, v) in r.iter_mut().enumerate() {
         *v = gather(s, xs, c);
@@ -49,9 +54,13 @@ fn gather_all<S: Simd, T: Lanes, const N: usize>(s: S, xs: &[[T; N]]) -> [V<S, T
     r
 }
 
-/// Every register of a record written to `out`'s records.
+/// Every register of a record written to `out`'s records: transposed in registers, or
+/// scattered.
 #[inline(always)]
 fn scatter_all<S: Simd, T: Lanes, const N: usize>(s: S, r: [V<S, T>; N], out: &mut [[T; N]]) {
+    if transpose::store::<S, T, N>(s, r, out.as_flattened_mut()) {
+        return;
+    }
     let n = T::lanes::<S>();
     let mut buf = [[T::default(); MAX_LANES]; N];
     for (b, v) in buf.iter_mut().zip(r) {
@@ -137,6 +146,9 @@ impl<T: Lanes> Elem<T> for Matrix3<T> {
     }
     #[inline(always)]
     fn load<S: Simd>(s: S, xs: &[Matrix3<T>]) -> [[V<S, T>; 3]; 3] {
+        if let Some(r) = transpose::load::<S, T, 9>(s, xs.as_flattened().as_flattened()) {
+            return rows(r);
+        }
         let n = T::lanes::<S>();
         let mut r = [V::k(s, 0.0); 9];
         for (k, v) in r.iter_mut().enumerate() {
@@ -150,6 +162,9 @@ impl<T: Lanes> Elem<T> for Matrix3<T> {
     }
     #[inline(always)]
     fn store<S: Simd>(s: S, r: [[V<S, T>; 3]; 3], out: &mut [Matrix3<T>]) {
+        if transpose::store::<S, T, 9>(s, entries(r), out.as_flattened_mut().as_flattened_mut()) {
+            return;
+        }
         let n = T::lanes::<S>();
         let mut buf = [[T::default(); MAX_LANES]; 9];
         for (b, v) in buf.iter_mut().zip(entries(r)) {
@@ -159,6 +174,89 @@ impl<T: Lanes> Elem<T> for Matrix3<T> {
             for (k, b) in buf.iter().enumerate() {
                 o[k / 3][k % 3] = b[l];
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simd::{Isa, Level};
+    use pulp::WithSimd;
+
+    /// Record `j`'s field `c`: distinct values, exact in `f32`.
+    fn value<T: Lanes>(j: usize, c: usize) -> T {
+        T::from_f64((j * 16 + c) as f64 + 0.25)
+    }
+
+    /// `lanes` records of `N` fields loaded and stored back as [`Elem`]'s records are,
+    /// at one instruction set: field `c`'s lane `j` is record `j`'s field `c`, and the records
+    /// come back as they were.
+    struct RoundTrip<T, const N: usize>(core::marker::PhantomData<T>);
+
+    impl<T: Lanes + core::fmt::Debug, const N: usize> WithSimd for RoundTrip<T, N> {
+        type Output = ();
+        #[inline(always)]
+        fn with_simd<S: Simd>(self, s: S) {
+            let l = T::lanes::<S>();
+            let recs: Vec<[T; N]> = (0..l).map(|j| core::array::from_fn(|c| value(j, c))).collect();
+            let fields = gather_all::<S, T, N>(s, &recs);
+            for (c, f) in fields.iter().enumerate() {
+                let mut lanes = [T::default(); MAX_LANES];
+                T::store(s, f.reg(), &mut lanes[..l]);
+                for (j, x) in lanes[..l].iter().enumerate() {
+                    assert_eq!(*x, value::<T>(j, c), "{N} fields, {l} lanes: field {c}, lane {j}");
+                }
+            }
+            let mut back = vec![[T::default(); N]; l];
+            scatter_all::<S, T, N>(s, fields, &mut back);
+            assert_eq!(back, recs, "{N} fields, {l} lanes: stored back");
+        }
+    }
+
+    /// As [`RoundTrip`], for 3×3 matrices (entry `(r, c)` as field `3r + c`).
+    struct MatrixRoundTrip<T>(core::marker::PhantomData<T>);
+
+    impl<T: Lanes + core::fmt::Debug> WithSimd for MatrixRoundTrip<T> {
+        type Output = ();
+        #[inline(always)]
+        fn with_simd<S: Simd>(self, s: S) {
+            let l = T::lanes::<S>();
+            let recs: Vec<Matrix3<T>> = (0..l).map(|j| core::array::from_fn(|r| core::array::from_fn(|c| value(j, 3 * r + c)))).collect();
+            let m = <Matrix3<T> as Elem<T>>::load(s, &recs);
+            for (k, f) in entries(m).iter().enumerate() {
+                let mut lanes = [T::default(); MAX_LANES];
+                T::store(s, f.reg(), &mut lanes[..l]);
+                for (j, x) in lanes[..l].iter().enumerate() {
+                    assert_eq!(*x, value::<T>(j, k), "matrices, {l} lanes: entry {k}, lane {j}");
+                }
+            }
+            let mut back = vec![Matrix3::<T>::default(); l];
+            <Matrix3<T> as Elem<T>>::store(s, m, &mut back);
+            assert_eq!(back, recs, "matrices, {l} lanes: stored back");
+        }
+    }
+
+    fn round_trips<T: Lanes + core::fmt::Debug>(isa: Isa) {
+        isa.dispatch(RoundTrip::<T, 1>(core::marker::PhantomData));
+        isa.dispatch(RoundTrip::<T, 2>(core::marker::PhantomData));
+        isa.dispatch(RoundTrip::<T, 3>(core::marker::PhantomData));
+        isa.dispatch(RoundTrip::<T, 4>(core::marker::PhantomData));
+        isa.dispatch(RoundTrip::<T, 6>(core::marker::PhantomData));
+        isa.dispatch(RoundTrip::<T, 7>(core::marker::PhantomData));
+        isa.dispatch(RoundTrip::<T, 9>(core::marker::PhantomData));
+        isa.dispatch(MatrixRoundTrip::<T>(core::marker::PhantomData));
+    }
+
+    /// Every record shape, `f32` and `f64`, at every instruction set this CPU has (the
+    /// transposes on AVX-512 and AVX2, the gathers elsewhere): lane `j` holds record `j`.
+    #[test]
+    fn records_load_and_store_lane_by_lane() {
+        let isas: Vec<Isa> = [Level::Avx2, Level::Avx512, Level::Neon].into_iter().filter_map(Isa::of).collect();
+        assert!(!isas.is_empty() || Level::detected() == Level::Scalar, "a SIMD level is detected but cannot be entered");
+        for isa in isas {
+            round_trips::<f64>(isa);
+            round_trips::<f32>(isa);
         }
     }
 }

@@ -31,6 +31,7 @@
 
 mod lanes;
 mod layout;
+mod transpose;
 pub(crate) mod angles;
 pub(crate) mod interp;
 pub(crate) mod math;

@@ -1,0 +1,261 @@
+//! In-register transposes between `lanes` records of `N` fields in memory (array of
+//! structures) and `N` registers, one per field (lane `j` holding record `j`), for pulp's
+//! x86-64 instruction sets: AVX-512 (`V4`) and AVX2 (`V3`). Other instruction sets return
+//! `None` and [`super::layout`] gathers field by field.
+//!
+//! The `lanes · N` values are loaded as `N` whole registers `Rₖ` (memory order), and each
+//! output register is assembled from the input registers that hold its lanes by word
+//! permutes with constant index vectors, computed once per record shape at compile time
+//! ([`Plan`]). Registers are permuted as 32-bit words (an `f64` lane is two words), so one
+//! plan and one instruction sequence serve `f32` and `f64`:
+//!
+//! * AVX-512: output `o`'s sources `s₀ < s₁ < … < s_{k−1}` are merged by `k − 1` two-register
+//!   permutes (`vpermt2ps`): `acc = perm(R_{s₀}, R_{s₁})`, then `acc = perm(acc, R_{sᵢ})`
+//!   keeping the lanes already placed.
+//! * AVX2: each source is permuted into place (`vpermps`) and blended into the output
+//!   (`vblendvps`) by a constant mask: `k` permutes and `k − 1` blends.
+//!
+//! Loading (records → fields), field `c`'s lane `j` is the flat value `p = j N + c`, word
+//! lane `p mod lanes` of register `⌊p / lanes⌋`; storing (fields → records), register `k`'s
+//! lane `i` is flat value `p = k lanes + i`, lane `⌊p / N⌋` of field `p mod N`. The
+//! transposes only move data: results are bit for bit those of the element-wise gather.
+//! Everything is safe code: pulp's `V3`/`V4` tokens (found by a type test on `S`, resolved
+//! at compile time) carry safe wrappers of the intrinsics, and registers are converted to
+//! the intrinsics' types by `bytemuck` casts of equal sizes.
+
+use super::lanes::{Lanes, V};
+use pulp::Simd;
+
+/// The most fields a plan serves (3×3 matrices).
+pub const MAX_FIELDS: usize = 9;
+
+/// 32-bit words per register: AVX-512.
+const WORDS_512: usize = 16;
+/// 32-bit words per register: AVX2.
+const WORDS_256: usize = 8;
+
+/// One input register of an output register: which, where each of its word lanes goes.
+#[derive(Clone, Copy)]
+struct Source {
+    /// The input register.
+    reg: usize,
+    /// For each output word lane this source supplies, the source word lane (0 elsewhere).
+    idx: [i32; WORDS_512],
+    /// The output word lanes this source supplies: all bits set there, 0 elsewhere (a
+    /// blend mask).
+    mask: [i32; WORDS_512],
+}
+
+const NO_SOURCE: Source = Source { reg: 0, idx: [0; WORDS_512], mask: [0; WORDS_512] };
+
+/// How `N` output registers of `words` 32-bit words are assembled from `N` input registers.
+#[derive(Clone, Copy)]
+struct Plan {
+    /// Output `o`'s sources, in increasing register order: `sources[o][..count[o]]`.
+    sources: [[Source; MAX_FIELDS]; MAX_FIELDS],
+    count: [usize; MAX_FIELDS],
+    /// AVX-512 two-register permute indices, one per merge step (`count[o] − 1` of them;
+    /// one single-register index when `count[o] = 1`): word `w` of the result is word
+    /// `idx % 16` of the first operand (`idx < 16`) or of the second.
+    merge: [[[i32; WORDS_512]; MAX_FIELDS]; MAX_FIELDS],
+}
+
+impl Plan {
+    /// The plan of `n` fields, `lanes` lanes of `w` words per register, loading (records →
+    /// fields) or storing (fields → records).
+    const fn new(n: usize, lanes: usize, w: usize, load: bool) -> Plan {
+        let mut p = Plan { sources: [[NO_SOURCE; MAX_FIELDS]; MAX_FIELDS], count: [0; MAX_FIELDS], merge: [[[0; WORDS_512]; MAX_FIELDS]; MAX_FIELDS] };
+        let mut o = 0;
+        while o < n {
+            // the sources of output `o`, in increasing register order
+            let mut reg = 0;
+            while reg < n {
+                let mut src = NO_SOURCE;
+                let mut used = false;
+                let mut j = 0;
+                while j < lanes {
+                    let (r, lane) = Self::origin(n, lanes, load, o, j);
+                    if r == reg {
+                        used = true;
+                        let mut t = 0;
+                        while t < w {
+                            src.idx[j * w + t] = (lane * w + t) as i32;
+                            src.mask[j * w + t] = -1;
+                            t += 1;
+                        }
+                    }
+                    j += 1;
+                }
+                if used {
+                    src.reg = reg;
+                    p.sources[o][p.count[o]] = src;
+                    p.count[o] += 1;
+                }
+                reg += 1;
+            }
+            p.merge[o] = Self::merges(&p.sources[o], p.count[o], lanes * w);
+            o += 1;
+        }
+        p
+    }
+
+    /// Input register and lane of output register `o`'s lane `j`.
+    const fn origin(n: usize, lanes: usize, load: bool, o: usize, j: usize) -> (usize, usize) {
+        if load {
+            let flat = j * n + o;
+            (flat / lanes, flat % lanes)
+        } else {
+            let flat = o * lanes + j;
+            (flat % n, flat / n)
+        }
+    }
+
+    /// The AVX-512 merge indices of one output (see [`Plan::merge`]).
+    const fn merges(s: &[Source; MAX_FIELDS], k: usize, words: usize) -> [[i32; WORDS_512]; MAX_FIELDS] {
+        let mut m = [[0; WORDS_512]; MAX_FIELDS];
+        let mut w = 0;
+        while w < words {
+            m[0][w] = if k < 2 || s[0].mask[w] != 0 { s[0].idx[w] } else { WORDS_512 as i32 + s[1].idx[w] };
+            let mut i = 2;
+            while i < k {
+                m[i - 1][w] = if s[i].mask[w] != 0 { WORDS_512 as i32 + s[i].idx[w] } else { w as i32 };
+                i += 1;
+            }
+            w += 1;
+        }
+        m
+    }
+}
+
+/// The plans of records of `N` fields of `T`.
+struct Plans<T, const N: usize>(core::marker::PhantomData<T>);
+
+impl<T: Lanes, const N: usize> Plans<T, N> {
+    /// 32-bit words per `T`.
+    const W: usize = core::mem::size_of::<T>() / 4;
+    const LOAD_512: Plan = Plan::new(N, WORDS_512 / Self::W, Self::W, true);
+    const STORE_512: Plan = Plan::new(N, WORDS_512 / Self::W, Self::W, false);
+    const LOAD_256: Plan = Plan::new(N, WORDS_256 / Self::W, Self::W, true);
+    const STORE_256: Plan = Plan::new(N, WORDS_256 / Self::W, Self::W, false);
+}
+
+/// `N` registers from the `lanes · N` values `flat` (`lanes` records of `N` fields), one per
+/// field; `None` if `S` has no transpose here.
+#[inline(always)]
+pub fn load<S: Simd, T: Lanes, const N: usize>(s: S, flat: &[T]) -> Option<[V<S, T>; N]> {
+    let l = T::lanes::<S>();
+    if N > MAX_FIELDS || flat.len() != l * N {
+        return None;
+    }
+    let mut regs = [T::splat(s, T::default()); N];
+    for (k, r) in regs.iter_mut().enumerate() {
+        *r = T::load(s, &flat[k * l..(k + 1) * l]);
+    }
+    let out = permute::<S, T, N>(s, regs, &Plans::<T, N>::LOAD_512, &Plans::<T, N>::LOAD_256)?;
+    let mut r = [V::k(s, 0.0); N];
+    for (v, o) in r.iter_mut().zip(out) {
+        *v = V::wrap(s, o);
+    }
+    Some(r)
+}
+
+/// Writes `N` field registers to the `lanes · N` values `flat` as `lanes` records; `false`
+/// (nothing written) if `S` has no transpose here.
+#[inline(always)]
+pub fn store<S: Simd, T: Lanes, const N: usize>(s: S, fields: [V<S, T>; N], flat: &mut [T]) -> bool {
+    let l = T::lanes::<S>();
+    if N > MAX_FIELDS || flat.len() != l * N {
+        return false;
+    }
+    let mut regs = [T::splat(s, T::default()); N];
+    for (r, v) in regs.iter_mut().zip(fields) {
+        *r = v.reg();
+    }
+    let Some(out) = permute::<S, T, N>(s, regs, &Plans::<T, N>::STORE_512, &Plans::<T, N>::STORE_256) else {
+        return false;
+    };
+    for (k, o) in out.into_iter().enumerate() {
+        T::store(s, o, &mut flat[k * l..(k + 1) * l]);
+    }
+    true
+}
+
+/// `regs` rearranged by `p512` (AVX-512) or `p256` (AVX2); `None` for other instruction sets.
+#[inline(always)]
+#[allow(unused_variables)]
+fn permute<S: Simd, T: Lanes, const N: usize>(s: S, regs: [T::Reg<S>; N], p512: &'static Plan, p256: &'static Plan) -> Option<[T::Reg<S>; N]> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let any: &dyn core::any::Any = &s;
+        if let Some(&v4) = any.downcast_ref::<pulp::x86::V4>() {
+            return Some(x86::permute_512(v4, regs, p512));
+        }
+        if let Some(&v3) = any.downcast_ref::<pulp::x86::V3>() {
+            return Some(x86::permute_256(v3, regs, p256));
+        }
+    }
+    None
+}
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    //! (Loops and functions, not closures: a closure is compiled without the target features
+    //! of its caller, so an intrinsic inside one becomes a call.)
+
+    use super::{Plan, WORDS_256};
+    use bytemuck_simd::{cast, Pod};
+    use core::arch::x86_64::{__m256, __m256i, __m512, __m512i};
+    use pulp::x86::{V3, V4};
+
+    /// The first 8 words of a plan's row, as an AVX2 register.
+    #[inline(always)]
+    fn low<R: Pod>(row: &[i32; 16]) -> R {
+        let mut h = [0i32; WORDS_256];
+        h.copy_from_slice(&row[..WORDS_256]);
+        cast::<[i32; WORDS_256], R>(h)
+    }
+
+    /// `regs` rearranged by `p` with AVX-512 two-register word permutes (registers of 64 bytes).
+    #[inline(always)]
+    pub(super) fn permute_512<R: Pod, const N: usize>(s: V4, regs: [R; N], p: &Plan) -> [R; N] {
+        let f = s.avx512f;
+        let mut m = [f._mm512_setzero_ps(); N];
+        for (x, r) in m.iter_mut().zip(regs) {
+            *x = cast::<R, __m512>(r);
+        }
+        let mut out = regs;
+        for (o, slot) in out.iter_mut().enumerate() {
+            let (src, k, idx) = (&p.sources[o], p.count[o], &p.merge[o]);
+            let mut acc = if k < 2 {
+                f._mm512_permutexvar_ps(cast::<[i32; 16], __m512i>(idx[0]), m[src[0].reg])
+            } else {
+                f._mm512_permutex2var_ps(m[src[0].reg], cast::<[i32; 16], __m512i>(idx[0]), m[src[1].reg])
+            };
+            for i in 2..k {
+                acc = f._mm512_permutex2var_ps(acc, cast::<[i32; 16], __m512i>(idx[i - 1]), m[src[i].reg]);
+            }
+            *slot = cast::<__m512, R>(acc);
+        }
+        out
+    }
+
+    /// `regs` rearranged by `p` with AVX2 word permutes and blends (registers of 32 bytes).
+    #[inline(always)]
+    pub(super) fn permute_256<R: Pod, const N: usize>(s: V3, regs: [R; N], p: &Plan) -> [R; N] {
+        let mut m = [s.avx._mm256_setzero_ps(); N];
+        for (x, r) in m.iter_mut().zip(regs) {
+            *x = cast::<R, __m256>(r);
+        }
+        let mut out = regs;
+        for (o, slot) in out.iter_mut().enumerate() {
+            let (src, k) = (&p.sources[o], p.count[o]);
+            let mut acc = s.avx2._mm256_permutevar8x32_ps(m[src[0].reg], low::<__m256i>(&src[0].idx));
+            for x in &src[1..k] {
+                let placed = s.avx2._mm256_permutevar8x32_ps(m[x.reg], low::<__m256i>(&x.idx));
+                acc = s.avx._mm256_blendv_ps(acc, placed, low::<__m256>(&x.mask));
+            }
+            *slot = cast::<__m256, R>(acc);
+        }
+        out
+    }
+}
