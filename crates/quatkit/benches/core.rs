@@ -21,8 +21,8 @@
 //! | `mat3_to_quat`     | `from_matrix` (checked), `from_matrix_unchecked` | `DQuat::from_mat3` | `UnitQuaternion::from_rotation_matrix` |
 //! | `slerp`            | `Rotation::slerp`                         | `DQuat::slerp`        | `UnitQuaternion::slerp`                   |
 //! | `normalize`        | `Quaternion::normalize` (checked), `normalize_unchecked` | `DQuat::normalize` | `Quaternion::normalize` |
-//! | `batch_compose_100k` | `batch::compose` (all cores; one thread; scalar level), plain loop | plain loop | plain loop |
-//! | `batch_rotate_100k`  | `batch::apply` (same three), plain loop | plain loop            | plain loop                                |
+//! | `batch_compose_x256`, `_100k` | `batch::compose` (all cores; one thread; scalar level), plain loop; `memory_floor` | plain loop | plain loop |
+//! | `batch_rotate_x256`, `_100k`  | `batch::apply` (same three), plain loop; `memory_floor` | plain loop | plain loop              |
 //! | `batch_mat3_to_quat_x256`, `_100k` | `batch::from_matrix` (same three), checked and unchecked loops | plain loop | plain loop |
 //! | `rigid_compose`    | `RigidTransform * RigidTransform`         | `DAffine3 * DAffine3` | `Isometry3 * Isometry3`                   |
 //! | `rigid_apply`      | `RigidTransform::apply`                   | `DAffine3::transform_point3` | `Isometry3::transform_point`       |
@@ -363,10 +363,25 @@ fn bench_batch_kernel(g: &mut Group<'_>, mut kernel: impl FnMut() + Send) {
     simd::set_level(detected).expect("the detected level");
 }
 
-fn batch_compose(c: &mut Criterion) {
+/// The memory traffic of a batch of `out[i] = f(a[i], b[i])` with no arithmetic to speak of:
+/// `out[i] = a[i] + b[i]` componentwise (the same bytes read and written as the kernel's), a
+/// floor no kernel of these records can go below once they no longer fit in cache.
+fn bench_memory_floor<const A: usize, const B: usize, const O: usize>(g: &mut Group<'_>, a: &[[f64; A]], b: &[[f64; B]], out: &mut [[f64; O]]) {
+    bench_batch(g, "memory_floor", || {
+        for ((o, x), y) in black_box(&mut *out).iter_mut().zip(black_box(a)).zip(black_box(b)) {
+            for (c, v) in o.iter_mut().enumerate() {
+                *v = x[c] + y[c];
+            }
+        }
+    });
+}
+
+/// `batch::compose` over `n` pairs beside plain loops: `batch_compose_x256` (L1-resident, one
+/// thread, the kernels' own speed) and `batch_compose_100k` (beyond L2: memory-bound).
+fn batch_compose_n(c: &mut Criterion, name: &str, n: usize) {
     let mut rng = rng();
-    let q1: Vec<[f64; 4]> = random_rotations(&mut rng, N).into_iter().map(Rotation::to_array).collect();
-    let q0: Vec<[f64; 4]> = random_rotations(&mut rng, N).into_iter().map(Rotation::to_array).collect();
+    let q1: Vec<[f64; 4]> = random_rotations(&mut rng, n).into_iter().map(Rotation::to_array).collect();
+    let q0: Vec<[f64; 4]> = random_rotations(&mut rng, n).into_iter().map(Rotation::to_array).collect();
     let r1: Vec<Rotation<f64>> = q1.iter().map(|&q| Rotation::from_quaternion_unchecked(q.into())).collect();
     let r0: Vec<Rotation<f64>> = q0.iter().map(|&q| Rotation::from_quaternion_unchecked(q.into())).collect();
     let g1: Vec<DQuat> = r1.iter().copied().map(to_glam_q).collect();
@@ -374,21 +389,21 @@ fn batch_compose(c: &mut Criterion) {
     let n1: Vec<na::UnitQuaternion<f64>> = r1.iter().copied().map(to_na_q).collect();
     let n0: Vec<na::UnitQuaternion<f64>> = r0.iter().copied().map(to_na_q).collect();
 
-    let mut out_q = vec![[0.0; 4]; N];
-    let mut out_r = vec![Rotation::identity(); N];
-    let mut out_g = vec![DQuat::IDENTITY; N];
-    let mut out_n = vec![na::UnitQuaternion::identity(); N];
+    let mut out_q = vec![[0.0; 4]; n];
+    let mut out_r = vec![Rotation::identity(); n];
+    let mut out_g = vec![DQuat::IDENTITY; n];
+    let mut out_n = vec![na::UnitQuaternion::identity(); n];
 
     // Sanity: every method gives the same products.
     batch::compose(&q1, &q0, &mut out_q).unwrap();
-    for i in (0..N).step_by(997) {
+    for i in (0..n).step_by(97) {
         assert_close("batch compose/loop", out_q[i], (r1[i] * r0[i]).to_array());
         assert_close("batch compose/glam", out_q[i], glam_q_array(g1[i] * g0[i]));
         assert_close("batch compose/nalgebra", out_q[i], na_q_array(&(n1[i] * n0[i])));
     }
 
-    let mut g = c.benchmark_group("batch_compose_100k");
-    g.throughput(Throughput::Elements(N as u64));
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(n as u64));
     bench_batch_kernel(&mut g, || {
         batch::compose(black_box(&q1), black_box(&q0), black_box(&mut out_q)).unwrap();
     });
@@ -407,35 +422,43 @@ fn batch_compose(c: &mut Criterion) {
             *o = a * b;
         }
     });
+    bench_memory_floor(&mut g, &q1, &q0, &mut out_q);
     g.finish();
     black_box((&out_q, &out_r, &out_g, &out_n));
 }
 
-fn batch_rotate(c: &mut Criterion) {
+fn batch_compose(c: &mut Criterion) {
+    batch_compose_n(c, "batch_compose_x256", K);
+    batch_compose_n(c, "batch_compose_100k", N);
+}
+
+/// `batch::apply` over `n` pairs beside plain loops: `batch_rotate_x256` and
+/// `batch_rotate_100k`, as [`batch_compose_n`].
+fn batch_rotate_n(c: &mut Criterion, name: &str, n: usize) {
     let mut rng = rng();
-    let q: Vec<[f64; 4]> = random_rotations(&mut rng, N).into_iter().map(Rotation::to_array).collect();
-    let p: Vec<[f64; 3]> = random_vectors(&mut rng, N);
+    let q: Vec<[f64; 4]> = random_rotations(&mut rng, n).into_iter().map(Rotation::to_array).collect();
+    let p: Vec<[f64; 3]> = random_vectors(&mut rng, n);
     let r: Vec<Rotation<f64>> = q.iter().map(|&q| Rotation::from_quaternion_unchecked(q.into())).collect();
     let gq: Vec<DQuat> = r.iter().copied().map(to_glam_q).collect();
     let gp: Vec<DVec3> = p.iter().copied().map(to_glam_v).collect();
     let nq: Vec<na::UnitQuaternion<f64>> = r.iter().copied().map(to_na_q).collect();
     let np: Vec<na::Vector3<f64>> = p.iter().copied().map(to_na_v).collect();
 
-    let mut out_p = vec![[0.0; 3]; N];
-    let mut out_l = vec![[0.0; 3]; N];
-    let mut out_g = vec![DVec3::ZERO; N];
-    let mut out_n = vec![na::Vector3::zeros(); N];
+    let mut out_p = vec![[0.0; 3]; n];
+    let mut out_l = vec![[0.0; 3]; n];
+    let mut out_g = vec![DVec3::ZERO; n];
+    let mut out_n = vec![na::Vector3::zeros(); n];
 
     batch::apply(&q, &p, &mut out_p).unwrap();
-    for i in (0..N).step_by(997) {
+    for i in (0..n).step_by(97) {
         assert_close("batch apply/loop", out_p[i], r[i].apply(p[i]));
         assert_close("batch apply/glam", out_p[i], (gq[i] * gp[i]).to_array());
         let v = nq[i] * np[i];
         assert_close("batch apply/nalgebra", out_p[i], [v.x, v.y, v.z]);
     }
 
-    let mut g = c.benchmark_group("batch_rotate_100k");
-    g.throughput(Throughput::Elements(N as u64));
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(n as u64));
     bench_batch_kernel(&mut g, || {
         batch::apply(black_box(&q), black_box(&p), black_box(&mut out_p)).unwrap();
     });
@@ -454,8 +477,14 @@ fn batch_rotate(c: &mut Criterion) {
             *o = a * b;
         }
     });
+    bench_memory_floor(&mut g, &q, &p, &mut out_p);
     g.finish();
     black_box((&out_p, &out_l, &out_g, &out_n));
+}
+
+fn batch_rotate(c: &mut Criterion) {
+    batch_rotate_n(c, "batch_rotate_x256", K);
+    batch_rotate_n(c, "batch_rotate_100k", N);
 }
 
 /// `batch::from_matrix` (checked) over `n` matrices, beside plain loops of quatkit's checked
