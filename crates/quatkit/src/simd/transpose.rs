@@ -60,10 +60,45 @@ struct Plan {
     merge: [[[i32; WORDS_512]; MAX_FIELDS]; MAX_FIELDS],
 }
 
+/// An arrangement of `lanes` records of `n` fields in `n` registers.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Layout {
+    /// As in memory: register `k`'s lane `i` is flat value `k · lanes + i`.
+    Records,
+    /// One register per field: register `c`'s lane `j` is record `j`'s field `c`.
+    Fields,
+    /// Four fields, halfway (the middle of a two-step 4 × 4 transpose): register `2a + e`
+    /// holds fields `e` (low half) and `e + 2` (high half) of records `a·h .. a·h + h`,
+    /// `h = lanes/2`.
+    Pairs,
+}
+
+impl Layout {
+    /// The record and field in register `o`, lane `j`.
+    const fn holds(self, n: usize, lanes: usize, o: usize, j: usize) -> (usize, usize) {
+        let h = lanes / 2;
+        match self {
+            Layout::Records => ((o * lanes + j) / n, (o * lanes + j) % n),
+            Layout::Fields => (j, o),
+            Layout::Pairs => ((o / 2) * h + j % h, o % 2 + 2 * (j / h)),
+        }
+    }
+
+    /// The register and lane of record `r`'s field `f`.
+    const fn position(self, n: usize, lanes: usize, r: usize, f: usize) -> (usize, usize) {
+        let h = lanes / 2;
+        match self {
+            Layout::Records => ((r * n + f) / lanes, (r * n + f) % lanes),
+            Layout::Fields => (f, r),
+            Layout::Pairs => (2 * (r / h) + f % 2, (f / 2) * h + r % h),
+        }
+    }
+}
+
 impl Plan {
-    /// The plan of `n` fields, `lanes` lanes of `w` words per register, loading (records →
-    /// fields) or storing (fields → records).
-    const fn new(n: usize, lanes: usize, w: usize, load: bool) -> Plan {
+    /// The plan from layout `from` to layout `to` of `n` fields, `lanes` lanes of `w` words
+    /// per register.
+    const fn new(n: usize, lanes: usize, w: usize, from: Layout, to: Layout) -> Plan {
         let mut p = Plan { sources: [[NO_SOURCE; MAX_FIELDS]; MAX_FIELDS], count: [0; MAX_FIELDS], merge: [[[0; WORDS_512]; MAX_FIELDS]; MAX_FIELDS] };
         let mut o = 0;
         while o < n {
@@ -74,7 +109,8 @@ impl Plan {
                 let mut used = false;
                 let mut j = 0;
                 while j < lanes {
-                    let (r, lane) = Self::origin(n, lanes, load, o, j);
+                    let (rec, field) = to.holds(n, lanes, o, j);
+                    let (r, lane) = from.position(n, lanes, rec, field);
                     if r == reg {
                         used = true;
                         let mut t = 0;
@@ -97,17 +133,6 @@ impl Plan {
             o += 1;
         }
         p
-    }
-
-    /// Input register and lane of output register `o`'s lane `j`.
-    const fn origin(n: usize, lanes: usize, load: bool, o: usize, j: usize) -> (usize, usize) {
-        if load {
-            let flat = j * n + o;
-            (flat / lanes, flat % lanes)
-        } else {
-            let flat = o * lanes + j;
-            (flat % n, flat / n)
-        }
     }
 
     /// The AVX-512 merge indices of one output (see [`Plan::merge`]).
@@ -133,10 +158,25 @@ struct Plans<T, const N: usize>(core::marker::PhantomData<T>);
 impl<T: Lanes, const N: usize> Plans<T, N> {
     /// 32-bit words per `T`.
     const W: usize = core::mem::size_of::<T>() / 4;
-    const LOAD_512: Plan = Plan::new(N, WORDS_512 / Self::W, Self::W, true);
-    const STORE_512: Plan = Plan::new(N, WORDS_512 / Self::W, Self::W, false);
-    const LOAD_256: Plan = Plan::new(N, WORDS_256 / Self::W, Self::W, true);
-    const STORE_256: Plan = Plan::new(N, WORDS_256 / Self::W, Self::W, false);
+    const L512: usize = WORDS_512 / Self::W;
+    const L256: usize = WORDS_256 / Self::W;
+    /// Four fields on AVX-512 go through [`Layout::Pairs`]: two steps of one two-register
+    /// permute per register (8 permutes, where one step takes 12).
+    const TWO_STEPS: bool = N == 4;
+    const LOAD_512: [Plan; 2] = Self::steps(Self::L512, Layout::Records, Layout::Fields);
+    const STORE_512: [Plan; 2] = Self::steps(Self::L512, Layout::Fields, Layout::Records);
+    const LOAD_256: [Plan; 2] = Self::steps(Self::L256, Layout::Records, Layout::Fields);
+    const STORE_256: [Plan; 2] = Self::steps(Self::L256, Layout::Fields, Layout::Records);
+
+    /// `from` → `to` in one step, or in two through [`Layout::Pairs`] (the second plan unused
+    /// for one step).
+    const fn steps(lanes: usize, from: Layout, to: Layout) -> [Plan; 2] {
+        if Self::TWO_STEPS {
+            [Plan::new(N, lanes, Self::W, from, Layout::Pairs), Plan::new(N, lanes, Self::W, Layout::Pairs, to)]
+        } else {
+            [Plan::new(N, lanes, Self::W, from, to), Plan::new(0, lanes, Self::W, from, to)]
+        }
+    }
 }
 
 /// `N` registers from the `lanes · N` values `flat` (`lanes` records of `N` fields), one per
@@ -183,15 +223,17 @@ pub fn store<S: Simd, T: Lanes, const N: usize>(s: S, fields: [V<S, T>; N], flat
 /// `regs` rearranged by `p512` (AVX-512) or `p256` (AVX2); `None` for other instruction sets.
 #[inline(always)]
 #[allow(unused_variables)]
-fn permute<S: Simd, T: Lanes, const N: usize>(s: S, regs: [T::Reg<S>; N], p512: &'static Plan, p256: &'static Plan) -> Option<[T::Reg<S>; N]> {
+fn permute<S: Simd, T: Lanes, const N: usize>(s: S, regs: [T::Reg<S>; N], p512: &'static [Plan; 2], p256: &'static [Plan; 2]) -> Option<[T::Reg<S>; N]> {
     #[cfg(target_arch = "x86_64")]
     {
         let any: &dyn core::any::Any = &s;
         if let Some(&v4) = any.downcast_ref::<pulp::x86::V4>() {
-            return Some(x86::permute_512(v4, regs, p512));
+            let once = x86::permute_512(v4, regs, &p512[0]);
+            return Some(if Plans::<T, N>::TWO_STEPS { x86::permute_512(v4, once, &p512[1]) } else { once });
         }
         if let Some(&v3) = any.downcast_ref::<pulp::x86::V3>() {
-            return Some(x86::permute_256(v3, regs, p256));
+            let once = x86::permute_256(v3, regs, &p256[0]);
+            return Some(if Plans::<T, N>::TWO_STEPS { x86::permute_256(v3, once, &p256[1]) } else { once });
         }
     }
     None
