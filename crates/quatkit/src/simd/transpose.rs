@@ -163,6 +163,10 @@ impl<T: Lanes, const N: usize> Plans<T, N> {
     /// Four fields on AVX-512 go through [`Layout::Pairs`]: two steps of one two-register
     /// permute per register (8 permutes, where one step takes 12).
     const TWO_STEPS: bool = N == 4;
+    /// Whether AVX-512 transposes these records: not `f64` records of more than 4 fields,
+    /// whose one-step chains (6 permutes a field for 7 fields, 7 for 9) measured slower than
+    /// the element-wise gather (`batch::from_matrix` 8.2 → 10.2 ns an element, L1-resident).
+    const ON_512: bool = Self::W == 1 || N <= 4;
     const LOAD_512: [Plan; 2] = Self::steps(Self::L512, Layout::Records, Layout::Fields);
     const STORE_512: [Plan; 2] = Self::steps(Self::L512, Layout::Fields, Layout::Records);
     const LOAD_256: [Plan; 2] = Self::steps(Self::L256, Layout::Records, Layout::Fields);
@@ -227,7 +231,7 @@ fn permute<S: Simd, T: Lanes, const N: usize>(s: S, regs: [T::Reg<S>; N], p512: 
     #[cfg(target_arch = "x86_64")]
     {
         let any: &dyn core::any::Any = &s;
-        if let Some(&v4) = any.downcast_ref::<pulp::x86::V4>() {
+        if let (Some(&v4), true) = (any.downcast_ref::<pulp::x86::V4>(), Plans::<T, N>::ON_512) {
             let once = x86::permute_512(v4, regs, &p512[0]);
             return Some(if Plans::<T, N>::TWO_STEPS { x86::permute_512(v4, once, &p512[1]) } else { once });
         }
