@@ -50,13 +50,18 @@ pub trait Lanes: Copy + Default + PartialOrd + Send + Sync + 'static {
     fn load<S: Simd>(s: S, xs: &[Self]) -> Self::Reg<S>;
     /// A register to exactly [`lanes`](Self::lanes) values.
     fn store<S: Simd>(s: S, r: Self::Reg<S>, out: &mut [Self]);
+    /// A register from at most [`lanes`](Self::lanes) values (the lanes beyond them 0).
+    fn load_partial<S: Simd>(s: S, xs: &[Self]) -> Self::Reg<S>;
+    /// The first `out.len()` (at most [`lanes`](Self::lanes)) lanes of a register.
+    fn store_partial<S: Simd>(s: S, r: Self::Reg<S>, out: &mut [Self]);
 }
 
 macro_rules! lanes_impl {
     ($t:ty, $reg:ident, $mask:ident, $lanes:ident, $u:ident, $sign:expr,
      $splat:ident, $add:ident, $sub:ident, $mul:ident, $div:ident, $fma:ident, $nfma:ident, $min:ident, $max:ident,
      $sqrt:ident, $abs:ident, $lt:ident, $le:ident, $eq:ident, $select:ident, $and:ident, $or:ident,
-     $not:ident, $mand:ident, $first:ident, $as_simd:ident, $as_mut_simd:ident, $to_u:ident, $from_u:ident, $uxor:ident, $usplat:ident) => {
+     $not:ident, $mand:ident, $first:ident, $as_simd:ident, $as_mut_simd:ident, $to_u:ident, $from_u:ident, $uxor:ident, $usplat:ident,
+     $pload:ident, $pstore:ident) => {
         impl Lanes for $t {
             type Reg<S: Simd> = S::$reg;
             type Mask<S: Simd> = S::$mask;
@@ -157,6 +162,14 @@ macro_rules! lanes_impl {
             fn store<S: Simd>(_: S, r: S::$reg, out: &mut [Self]) {
                 S::$as_mut_simd(out).0[0] = r;
             }
+            #[inline(always)]
+            fn load_partial<S: Simd>(s: S, xs: &[Self]) -> S::$reg {
+                s.$pload(xs)
+            }
+            #[inline(always)]
+            fn store_partial<S: Simd>(s: S, r: S::$reg, out: &mut [Self]) {
+                s.$pstore(out, r)
+            }
         }
     };
 }
@@ -165,12 +178,12 @@ lanes_impl!(f64, f64s, m64s, F64_LANES, u64s, 1u64 << 63,
     splat_f64s, add_f64s, sub_f64s, mul_f64s, div_f64s, mul_add_e_f64s, negate_mul_add_e_f64s, min_f64s, max_f64s,
     sqrt_f64s, abs_f64s, less_than_f64s, less_than_or_equal_f64s, equal_f64s, select_f64s, and_u64s, or_m64s,
     not_m64s, and_m64s, first_true_m64s, as_simd_f64s, as_mut_simd_f64s,
-    transmute_u64s_f64s, transmute_f64s_u64s, xor_u64s, splat_u64s);
+    transmute_u64s_f64s, transmute_f64s_u64s, xor_u64s, splat_u64s, partial_load_f64s, partial_store_f64s);
 lanes_impl!(f32, f32s, m32s, F32_LANES, u32s, 1u32 << 31,
     splat_f32s, add_f32s, sub_f32s, mul_f32s, div_f32s, mul_add_e_f32s, negate_mul_add_e_f32s, min_f32s, max_f32s,
     sqrt_f32s, abs_f32s, less_than_f32s, less_than_or_equal_f32s, equal_f32s, select_f32s, and_u32s, or_m32s,
     not_m32s, and_m32s, first_true_m32s, as_simd_f32s, as_mut_simd_f32s,
-    transmute_u32s_f32s, transmute_f32s_u32s, xor_u32s, splat_u32s);
+    transmute_u32s_f32s, transmute_f32s_u32s, xor_u32s, splat_u32s, partial_load_f32s, partial_store_f32s);
 
 /// A register of `T` lanes for the instruction set `S`, with the arithmetic operators.
 pub struct V<S: Simd, T: Lanes> {

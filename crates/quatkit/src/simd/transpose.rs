@@ -23,6 +23,9 @@
 //! at compile time) carry safe wrappers of the intrinsics, and registers are converted to
 //! the intrinsics' types by `bytemuck` casts of equal sizes.
 
+// The plans serve the x86-64 instruction sets only: elsewhere `load` and `store` decline.
+#![cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+
 use super::lanes::{Lanes, V};
 use pulp::Simd;
 
@@ -71,6 +74,12 @@ enum Layout {
     /// holds fields `e` (low half) and `e + 2` (high half) of records `a·h .. a·h + h`,
     /// `h = lanes/2`.
     Pairs,
+    /// A square block (`n = lanes`, a power of 2) after `t` steps of the recursive transpose
+    /// from rows (register `r` holding record `r`'s fields `0 .. lanes`, `t = 0`) to
+    /// [`Layout::Fields`] (`t = log₂ lanes`): record `r`'s field `f` sits in register
+    /// `(r & !m) | (f & m)`, lane `(f & !m) | (r & m)`, `m = 2ᵗ − 1`. Each step exchanges one
+    /// bit between register and lane: every output register has two sources.
+    Swapped(u32),
 }
 
 impl Layout {
@@ -81,6 +90,10 @@ impl Layout {
             Layout::Records => ((o * lanes + j) / n, (o * lanes + j) % n),
             Layout::Fields => (j, o),
             Layout::Pairs => ((o / 2) * h + j % h, o % 2 + 2 * (j / h)),
+            Layout::Swapped(t) => {
+                let m = (1 << t) - 1;
+                ((o & !m) | (j & m), (j & !m) | (o & m))
+            }
         }
     }
 
@@ -91,6 +104,10 @@ impl Layout {
             Layout::Records => ((r * n + f) / lanes, (r * n + f) % lanes),
             Layout::Fields => (f, r),
             Layout::Pairs => (2 * (r / h) + f % 2, (f / 2) * h + r % h),
+            Layout::Swapped(t) => {
+                let m = (1 << t) - 1;
+                ((r & !m) | (f & m), (f & !m) | (r & m))
+            }
         }
     }
 }
@@ -167,6 +184,10 @@ impl<T: Lanes, const N: usize> Plans<T, N> {
     /// whose one-step chains (6 permutes a field for 7 fields, 7 for 9) measured slower than
     /// the element-wise gather (`batch::from_matrix` 8.2 → 10.2 ns an element, L1-resident).
     const ON_512: bool = Self::W == 1 || N <= 4;
+    /// `f64` records of 6, 7 or 9 fields on AVX-512 (8 lanes): each record's first 8 fields
+    /// loaded as a row, the 8 × 8 block transposed in 3 steps of 8 permutes ([`ROWS_LOAD`]);
+    /// a 9th field gathered apart ([`NINTH_LOAD`]).
+    const ROWS: bool = Self::W == 2 && (N == 6 || N == 7 || N == 9);
     const LOAD_512: [Plan; 2] = Self::steps(Self::L512, Layout::Records, Layout::Fields);
     const STORE_512: [Plan; 2] = Self::steps(Self::L512, Layout::Fields, Layout::Records);
     const LOAD_256: [Plan; 2] = Self::steps(Self::L256, Layout::Records, Layout::Fields);
@@ -183,6 +204,21 @@ impl<T: Lanes, const N: usize> Plans<T, N> {
     }
 }
 
+/// An 8 × 8 block of `f64` from rows to columns (AVX-512), in 3 steps.
+static ROWS_LOAD: [Plan; 3] = [
+    Plan::new(8, 8, 2, Layout::Swapped(0), Layout::Swapped(1)),
+    Plan::new(8, 8, 2, Layout::Swapped(1), Layout::Swapped(2)),
+    Plan::new(8, 8, 2, Layout::Swapped(2), Layout::Swapped(3)),
+];
+/// The 9th field of 8 `f64` records of 9 fields (output 8 of this plan: 7 permutes).
+const NINTH_LOAD: Plan = Plan::new(9, 8, 2, Layout::Records, Layout::Fields);
+/// The inverse of [`ROWS_LOAD`].
+static ROWS_STORE: [Plan; 3] = [
+    Plan::new(8, 8, 2, Layout::Swapped(3), Layout::Swapped(2)),
+    Plan::new(8, 8, 2, Layout::Swapped(2), Layout::Swapped(1)),
+    Plan::new(8, 8, 2, Layout::Swapped(1), Layout::Swapped(0)),
+];
+
 /// `N` registers from the `lanes · N` values `flat` (`lanes` records of `N` fields), one per
 /// field; `None` if `S` has no transpose here.
 #[inline(always)]
@@ -190,6 +226,10 @@ pub fn load<S: Simd, T: Lanes, const N: usize>(s: S, flat: &[T]) -> Option<[V<S,
     let l = T::lanes::<S>();
     if N > MAX_FIELDS || flat.len() != l * N {
         return None;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if let (Some(&v4), true) = ((&s as &dyn core::any::Any).downcast_ref::<pulp::x86::V4>(), Plans::<T, N>::ROWS) {
+        return Some(load_rows(s, v4, flat));
     }
     let mut regs = [T::splat(s, T::default()); N];
     for (k, r) in regs.iter_mut().enumerate() {
@@ -211,6 +251,11 @@ pub fn store<S: Simd, T: Lanes, const N: usize>(s: S, fields: [V<S, T>; N], flat
     if N > MAX_FIELDS || flat.len() != l * N {
         return false;
     }
+    #[cfg(target_arch = "x86_64")]
+    if let (Some(&v4), true) = ((&s as &dyn core::any::Any).downcast_ref::<pulp::x86::V4>(), Plans::<T, N>::ROWS) {
+        store_rows(s, v4, fields, flat);
+        return true;
+    }
     let mut regs = [T::splat(s, T::default()); N];
     for (r, v) in regs.iter_mut().zip(fields) {
         *r = v.reg();
@@ -222,6 +267,62 @@ pub fn store<S: Simd, T: Lanes, const N: usize>(s: S, fields: [V<S, T>; N], flat
         T::store(s, o, &mut flat[k * l..(k + 1) * l]);
     }
     true
+}
+
+/// [`load`] through rows: 8 records of 6, 7 or 9 fields (`f64`, AVX-512).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn load_rows<S: Simd, T: Lanes, const N: usize>(s: S, v4: pulp::x86::V4, flat: &[T]) -> [V<S, T>; N] {
+    const L: usize = 8;
+    let mut rows = [T::splat(s, T::default()); L];
+    for (k, r) in rows.iter_mut().enumerate() {
+        let (a, b) = (k * N, (k * N + L).min(flat.len()));
+        *r = if b - a == L { T::load(s, &flat[a..b]) } else { T::load_partial(s, &flat[a..b]) };
+    }
+    for p in &ROWS_LOAD {
+        rows = x86::permute_512(v4, rows, p);
+    }
+    let mut r = [V::k(s, 0.0); N];
+    for (v, o) in r.iter_mut().zip(rows) {
+        *v = V::wrap(s, o);
+    }
+    if N > L {
+        let mut regs = [rows[0]; N];
+        for (k, x) in regs.iter_mut().enumerate() {
+            *x = T::load(s, &flat[k * L..(k + 1) * L]);
+        }
+        r[N - 1] = V::wrap(s, x86::one_512(v4, regs, &NINTH_LOAD, N - 1));
+    }
+    r
+}
+
+/// [`store`] through rows: 8 records of 6, 7 or 9 fields (`f64`, AVX-512), each row written
+/// by a (masked) store of its first `min(N, 8)` lanes; a 9th field lane by lane.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn store_rows<S: Simd, T: Lanes, const N: usize>(s: S, v4: pulp::x86::V4, fields: [V<S, T>; N], flat: &mut [T]) {
+    const L: usize = 8;
+    let mut rows = [fields[0].reg(); L];
+    for (r, v) in rows.iter_mut().zip(fields) {
+        *r = v.reg();
+    }
+    for p in &ROWS_STORE {
+        rows = x86::permute_512(v4, rows, p);
+    }
+    for (k, r) in rows.into_iter().enumerate() {
+        if N >= L {
+            T::store(s, r, &mut flat[k * N..k * N + L]);
+        } else {
+            T::store_partial(s, r, &mut flat[k * N..(k + 1) * N]);
+        }
+    }
+    if N > L {
+        let mut last = [T::default(); L];
+        T::store(s, fields[N - 1].reg(), &mut last);
+        for (k, x) in last.into_iter().enumerate() {
+            flat[k * N + N - 1] = x;
+        }
+    }
 }
 
 /// `regs` rearranged by `p512` (AVX-512) or `p256` (AVX2); `None` for other instruction sets.
@@ -249,7 +350,7 @@ mod x86 {
     //! of its caller, so an intrinsic inside one becomes a call.)
 
     use super::{Plan, WORDS_256};
-    use bytemuck_simd::{cast, Pod};
+    use bytemuck::{cast, Pod};
     use core::arch::x86_64::{__m256, __m256i, __m512, __m512i};
     use pulp::x86::{V3, V4};
 
@@ -264,25 +365,43 @@ mod x86 {
     /// `regs` rearranged by `p` with AVX-512 two-register word permutes (registers of 64 bytes).
     #[inline(always)]
     pub(super) fn permute_512<R: Pod, const N: usize>(s: V4, regs: [R; N], p: &Plan) -> [R; N] {
-        let f = s.avx512f;
-        let mut m = [f._mm512_setzero_ps(); N];
+        let m = to_512(s, regs);
+        let mut out = regs;
+        for (o, slot) in out.iter_mut().enumerate() {
+            *slot = cast::<__m512, R>(assemble_512(s, &m, p, o));
+        }
+        out
+    }
+
+    /// Output `o` alone of [`permute_512`].
+    #[inline(always)]
+    pub(super) fn one_512<R: Pod, const N: usize>(s: V4, regs: [R; N], p: &Plan, o: usize) -> R {
+        cast::<__m512, R>(assemble_512(s, &to_512(s, regs), p, o))
+    }
+
+    #[inline(always)]
+    fn to_512<R: Pod, const N: usize>(s: V4, regs: [R; N]) -> [__m512; N] {
+        let mut m = [s.avx512f._mm512_setzero_ps(); N];
         for (x, r) in m.iter_mut().zip(regs) {
             *x = cast::<R, __m512>(r);
         }
-        let mut out = regs;
-        for (o, slot) in out.iter_mut().enumerate() {
-            let (src, k, idx) = (&p.sources[o], p.count[o], &p.merge[o]);
-            let mut acc = if k < 2 {
-                f._mm512_permutexvar_ps(cast::<[i32; 16], __m512i>(idx[0]), m[src[0].reg])
-            } else {
-                f._mm512_permutex2var_ps(m[src[0].reg], cast::<[i32; 16], __m512i>(idx[0]), m[src[1].reg])
-            };
-            for i in 2..k {
-                acc = f._mm512_permutex2var_ps(acc, cast::<[i32; 16], __m512i>(idx[i - 1]), m[src[i].reg]);
-            }
-            *slot = cast::<__m512, R>(acc);
+        m
+    }
+
+    /// Output register `o` of plan `p` from the registers `m`.
+    #[inline(always)]
+    fn assemble_512<const N: usize>(s: V4, m: &[__m512; N], p: &Plan, o: usize) -> __m512 {
+        let f = s.avx512f;
+        let (src, k, idx) = (&p.sources[o], p.count[o], &p.merge[o]);
+        let mut acc = if k < 2 {
+            f._mm512_permutexvar_ps(cast::<[i32; 16], __m512i>(idx[0]), m[src[0].reg])
+        } else {
+            f._mm512_permutex2var_ps(m[src[0].reg], cast::<[i32; 16], __m512i>(idx[0]), m[src[1].reg])
+        };
+        for i in 2..k {
+            acc = f._mm512_permutex2var_ps(acc, cast::<[i32; 16], __m512i>(idx[i - 1]), m[src[i].reg]);
         }
-        out
+        acc
     }
 
     /// `regs` rearranged by `p` with AVX2 word permutes and blends (registers of 32 bytes).
