@@ -2,8 +2,9 @@
 //! transforms, 3×3 matrices, plain `T`) to structure-of-arrays registers and back:
 //! [`Elem::load`] turns `lanes` records into one register per field, [`Elem::store`] the
 //! reverse, lane `j` holding record `j` for every shape. On AVX-512 and AVX2 the records
-//! move as whole registers transposed in registers ([`super::transpose`]); elsewhere (NEON)
-//! each field is gathered through a small stack array indexed by constants. (pulp's own
+//! move as whole registers transposed in registers ([`super::transpose`]); elsewhere (NEON,
+//! and shapes without a transpose) each field is gathered through a small stack array
+//! indexed by constants. (pulp's own
 //! in-register 4-way transpose is not used: for some widths it leaves records in its own lane
 //! order, which every other shape would then have to follow.)
 

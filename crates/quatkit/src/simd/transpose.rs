@@ -1,27 +1,38 @@
 //! In-register transposes between `lanes` records of `N` fields in memory (array of
 //! structures) and `N` registers, one per field (lane `j` holding record `j`), for pulp's
-//! x86-64 instruction sets: AVX-512 (`V4`) and AVX2 (`V3`). Other instruction sets return
-//! `None` and [`super::layout`] gathers field by field.
+//! x86-64 instruction sets: AVX-512 (`V4`) and AVX2 (`V3`). Other instruction sets (and the
+//! shapes below that have no transpose) return `None`, and [`super::layout`] gathers field
+//! by field.
 //!
-//! The `lanes · N` values are loaded as `N` whole registers `Rₖ` (memory order), and each
-//! output register is assembled from the input registers that hold its lanes by word
-//! permutes with constant index vectors, computed once per record shape at compile time
-//! ([`Plan`]). Registers are permuted as 32-bit words (an `f64` lane is two words), so one
-//! plan and one instruction sequence serve `f32` and `f64`:
+//! A transpose is a sequence of steps between [`Layout`]s; each output register of a step
+//! is assembled from the input registers holding its lanes by word permutes with constant
+//! index vectors, computed at compile time per record shape ([`Plan`]). Registers are
+//! permuted as 32-bit words (an `f64` lane is two words), so one plan serves `f32` and `f64`:
 //!
 //! * AVX-512: output `o`'s sources `s₀ < s₁ < … < s_{k−1}` are merged by `k − 1` two-register
 //!   permutes (`vpermt2ps`): `acc = perm(R_{s₀}, R_{s₁})`, then `acc = perm(acc, R_{sᵢ})`
 //!   keeping the lanes already placed.
 //! * AVX2: each source is permuted into place (`vpermps`) and blended into the output
-//!   (`vblendvps`) by a constant mask: `k` permutes and `k − 1` blends.
+//!   (`vblendvps`) by a constant mask (LLVM turns these into unpacks, blends and lane
+//!   permutes).
 //!
-//! Loading (records → fields), field `c`'s lane `j` is the flat value `p = j N + c`, word
-//! lane `p mod lanes` of register `⌊p / lanes⌋`; storing (fields → records), register `k`'s
-//! lane `i` is flat value `p = k lanes + i`, lane `⌊p / N⌋` of field `p mod N`. The
-//! transposes only move data: results are bit for bit those of the element-wise gather.
-//! Everything is safe code: pulp's `V3`/`V4` tokens (found by a type test on `S`, resolved
-//! at compile time) carry safe wrappers of the intrinsics, and registers are converted to
-//! the intrinsics' types by `bytemuck` casts of equal sizes.
+//! The steps per shape (permutes per `lanes` records, AVX-512, loading; storing the same):
+//!
+//! * 4 fields (quaternions): memory order → [`Layout::Pairs`] → fields, two permutes a
+//!   register: 8 (one step would take 12).
+//! * 1, 2, 3 fields, and `f32` records of 6, 7, 9 fields: memory order → fields in one step
+//!   (3 fields: 6).
+//! * `f64` records of 6, 7, 9 fields (8 lanes): each record's first 8 fields loaded as one
+//!   register (a masked partial load at the end of the buffer), the 8 × 8 block transposed
+//!   in 3 steps of [`Layout::Swapped`] (24); a 9th field by a 7-permute chain. (One step
+//!   would take 6 permutes a field for 7 fields, 7 for 9, and measured slower than the
+//!   element-wise gather: `batch::from_matrix` 8.2 → 10.2 ns an element, L1-resident.)
+//!
+//! The transposes only move data: results are bit for bit those of the element-wise gather
+//! (`layout`'s tests check every shape at every level lane by lane). Everything is safe code:
+//! pulp's `V3`/`V4` tokens (found by a type test on `S`, resolved at compile time) carry safe
+//! wrappers of the intrinsics, and registers are converted to the intrinsics' types by
+//! `bytemuck` casts of equal sizes.
 
 // The plans serve the x86-64 instruction sets only: elsewhere `load` and `store` decline.
 #![cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
@@ -180,9 +191,9 @@ impl<T: Lanes, const N: usize> Plans<T, N> {
     /// Four fields on AVX-512 go through [`Layout::Pairs`]: two steps of one two-register
     /// permute per register (8 permutes, where one step takes 12).
     const TWO_STEPS: bool = N == 4;
-    /// Whether AVX-512 transposes these records: not `f64` records of more than 4 fields,
-    /// whose one-step chains (6 permutes a field for 7 fields, 7 for 9) measured slower than
-    /// the element-wise gather (`batch::from_matrix` 8.2 → 10.2 ns an element, L1-resident).
+    /// Whether AVX-512 transposes these records in one or two steps: not `f64` records of
+    /// more than 4 fields, whose one-step chains measured slower than the gather (they go
+    /// through rows instead: [`Plans::ROWS`]).
     const ON_512: bool = Self::W == 1 || N <= 4;
     /// `f64` records of 6, 7 or 9 fields on AVX-512 (8 lanes): each record's first 8 fields
     /// loaded as a row, the 8 × 8 block transposed in 3 steps of 8 permutes ([`ROWS_LOAD`]);
