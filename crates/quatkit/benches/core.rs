@@ -53,7 +53,11 @@
 //!   elements), so at `N = 100_000` it runs on every core, while the glam/nalgebra loops are
 //!   single-threaded; the `quatkit_loop` entry is the single-threaded quatkit equivalent,
 //!   `quatkit_batch_1thread` the batch kernel in a one-thread rayon pool (SIMD per core), and
-//!   `quatkit_batch_scalar` the kernel forced to the scalar level (`simd::set_level`).
+//!   `quatkit_batch_scalar` the kernel forced to the scalar level (`simd::set_level`). The
+//!   `batch_*_x256` groups (256 elements, L1-resident, below the rayon threshold) run on the
+//!   calling thread: `quatkit_batch` is the per-core figure there (no `_1thread` entry), and
+//!   `memory_floor` (componentwise `a + b` over the same records) is the memory-traffic bound
+//!   that no kernel of these records can beat at `N = 100_000` (beyond L2).
 //! * Measurement is kept short (2 s per benchmark) so the whole run fits in a few minutes;
 //!   on a shared machine differences below ~10 % are noise.
 
@@ -352,14 +356,23 @@ fn bench_batch(g: &mut Group<'_>, id: &str, mut body: impl FnMut()) {
     g.bench_function(id, |bch| bch.iter(&mut body));
 }
 
-/// The batch kernel three ways: on every core, in a one-thread pool, and at the scalar level.
-fn bench_batch_kernel(g: &mut Group<'_>, mut kernel: impl FnMut() + Send) {
+/// The batch kernel over `n` elements three ways: on every core, in a one-thread pool, and
+/// at the scalar level. Below `batch::PARALLEL_THRESHOLD` the kernel runs on the calling
+/// thread anyway, and entering a pool (a wake-up of its thread, several µs) would swamp a
+/// call of a few hundred ns: there `quatkit_batch` is the one-thread figure and the scalar
+/// level runs without the pool too.
+fn bench_batch_kernel(g: &mut Group<'_>, n: usize, mut kernel: impl FnMut() + Send) {
     bench_batch(g, "quatkit_batch", &mut kernel);
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
-    bench_batch(g, "quatkit_batch_1thread", || one.install(&mut kernel));
     let detected = simd::level();
-    simd::set_level(simd::Level::Scalar).expect("the scalar level");
-    bench_batch(g, "quatkit_batch_scalar", || one.install(&mut kernel));
+    if n < batch::PARALLEL_THRESHOLD {
+        simd::set_level(simd::Level::Scalar).expect("the scalar level");
+        bench_batch(g, "quatkit_batch_scalar", &mut kernel);
+    } else {
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
+        bench_batch(g, "quatkit_batch_1thread", || one.install(&mut kernel));
+        simd::set_level(simd::Level::Scalar).expect("the scalar level");
+        bench_batch(g, "quatkit_batch_scalar", || one.install(&mut kernel));
+    }
     simd::set_level(detected).expect("the detected level");
 }
 
@@ -404,7 +417,7 @@ fn batch_compose_n(c: &mut Criterion, name: &str, n: usize) {
 
     let mut g = c.benchmark_group(name);
     g.throughput(Throughput::Elements(n as u64));
-    bench_batch_kernel(&mut g, || {
+    bench_batch_kernel(&mut g, n, || {
         batch::compose(black_box(&q1), black_box(&q0), black_box(&mut out_q)).unwrap();
     });
     bench_batch(&mut g, "quatkit_loop", || {
@@ -459,7 +472,7 @@ fn batch_rotate_n(c: &mut Criterion, name: &str, n: usize) {
 
     let mut g = c.benchmark_group(name);
     g.throughput(Throughput::Elements(n as u64));
-    bench_batch_kernel(&mut g, || {
+    bench_batch_kernel(&mut g, n, || {
         batch::apply(black_box(&q), black_box(&p), black_box(&mut out_p)).unwrap();
     });
     bench_batch(&mut g, "quatkit_loop", || {
@@ -509,7 +522,7 @@ fn batch_mat3_to_quat_n(c: &mut Criterion, name: &str, n: usize) {
 
     let mut g = c.benchmark_group(name);
     g.throughput(Throughput::Elements(n as u64));
-    bench_batch_kernel(&mut g, || {
+    bench_batch_kernel(&mut g, n, || {
         batch::from_matrix(black_box(&m), black_box(&mut out_q)).unwrap();
     });
     bench_batch(&mut g, "quatkit_loop_checked", || {
@@ -678,7 +691,7 @@ fn batch_rigid(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("batch_rigid_compose_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::compose(black_box(&fa), black_box(&fb), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::compose(black_box(&fa), black_box(&fb), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for ((o, &x), &y) in black_box(&mut out_t).iter_mut().zip(black_box(&a)).zip(black_box(&b)) {
             *o = x * y;
@@ -706,7 +719,7 @@ fn batch_rigid(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("batch_rigid_apply_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::apply(black_box(&fa), black_box(&p), black_box(&mut out_p)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::apply(black_box(&fa), black_box(&p), black_box(&mut out_p)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for ((o, &x), &y) in black_box(&mut out_l).iter_mut().zip(black_box(&a)).zip(black_box(&p)) {
             *o = x.apply(y);
@@ -726,7 +739,7 @@ fn batch_rigid(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("batch_rigid_inverse_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::inverse(black_box(&fa), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::inverse(black_box(&fa), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for (o, &x) in black_box(&mut out_t).iter_mut().zip(black_box(&a)) {
             *o = x.inverse();
@@ -738,7 +751,7 @@ fn batch_rigid(c: &mut Criterion) {
     let mut out_xi = vec![[0.0; 6]; N];
     let mut g = c.benchmark_group("batch_rigid_exp_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::from_exp_coords(black_box(&xi), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::from_exp_coords(black_box(&xi), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for (o, &x) in black_box(&mut out_t).iter_mut().zip(black_box(&xi)) {
             *o = se3::exp(x).unwrap();
@@ -747,7 +760,7 @@ fn batch_rigid(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("batch_rigid_log_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::as_exp_coords(black_box(&fa), black_box(&mut out_xi)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::as_exp_coords(black_box(&fa), black_box(&mut out_xi)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for (o, &x) in black_box(&mut out_xi).iter_mut().zip(black_box(&a)) {
             *o = se3::log(x);
