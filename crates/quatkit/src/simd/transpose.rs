@@ -215,8 +215,11 @@ impl<T: Lanes, const N: usize> Plans<T, N> {
     }
 }
 
-/// An 8 × 8 block of `f64` from rows to columns (AVX-512), in 3 steps.
-static ROWS_LOAD: [Plan; 3] = [
+/// An 8 × 8 block of `f64` from rows to columns (AVX-512), in 3 steps. (Plans are `const`,
+/// never `static`: the compiler folds a constant's entries into the instructions, while a
+/// static's were read and indexed at run time, `batch::rigid::compose` 6 → 40 ns an element.)
+#[allow(clippy::large_const_arrays)]
+const ROWS_LOAD: [Plan; 3] = [
     Plan::new(8, 8, 2, Layout::Swapped(0), Layout::Swapped(1)),
     Plan::new(8, 8, 2, Layout::Swapped(1), Layout::Swapped(2)),
     Plan::new(8, 8, 2, Layout::Swapped(2), Layout::Swapped(3)),
@@ -224,7 +227,8 @@ static ROWS_LOAD: [Plan; 3] = [
 /// The 9th field of 8 `f64` records of 9 fields (output 8 of this plan: 7 permutes).
 const NINTH_LOAD: Plan = Plan::new(9, 8, 2, Layout::Records, Layout::Fields);
 /// The inverse of [`ROWS_LOAD`].
-static ROWS_STORE: [Plan; 3] = [
+#[allow(clippy::large_const_arrays)]
+const ROWS_STORE: [Plan; 3] = [
     Plan::new(8, 8, 2, Layout::Swapped(3), Layout::Swapped(2)),
     Plan::new(8, 8, 2, Layout::Swapped(2), Layout::Swapped(1)),
     Plan::new(8, 8, 2, Layout::Swapped(1), Layout::Swapped(0)),
