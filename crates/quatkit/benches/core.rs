@@ -23,7 +23,7 @@
 //! | `normalize`        | `Quaternion::normalize` (checked), `normalize_unchecked` | `DQuat::normalize` | `Quaternion::normalize` |
 //! | `batch_compose_x256`, `_100k` | `batch::compose` (all cores; one thread; scalar level), plain loop; `memory_floor` | plain loop | plain loop |
 //! | `batch_rotate_x256`, `_100k`  | `batch::apply` (same three), plain loop; `memory_floor` | plain loop | plain loop              |
-//! | `batch_mat3_to_quat_x256`, `_100k` | `batch::from_matrix` (same three), checked and unchecked loops | plain loop | plain loop |
+//! | `batch_mat3_to_quat_x256`, `_100k` | `batch::from_matrix` (same three; no `_1thread` at x256), checked and unchecked loops | plain loop | plain loop |
 //! | `rigid_compose`    | `RigidTransform * RigidTransform`         | `DAffine3 * DAffine3` | `Isometry3 * Isometry3`                   |
 //! | `rigid_apply`      | `RigidTransform::apply`                   | `DAffine3::transform_point3` | `Isometry3::transform_point`       |
 //! | `rigid_inverse`    | `RigidTransform::inverse`                 | `DAffine3::inverse`   | `Isometry3::inverse`                      |
