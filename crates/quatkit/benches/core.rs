@@ -21,9 +21,9 @@
 //! | `mat3_to_quat`     | `from_matrix` (checked), `from_matrix_unchecked` | `DQuat::from_mat3` | `UnitQuaternion::from_rotation_matrix` |
 //! | `slerp`            | `Rotation::slerp`                         | `DQuat::slerp`        | `UnitQuaternion::slerp`                   |
 //! | `normalize`        | `Quaternion::normalize` (checked), `normalize_unchecked` | `DQuat::normalize` | `Quaternion::normalize` |
-//! | `batch_compose_100k` | `batch::compose` (all cores; one thread; scalar level), plain loop | plain loop | plain loop |
-//! | `batch_rotate_100k`  | `batch::apply` (same three), plain loop | plain loop            | plain loop                                |
-//! | `batch_mat3_to_quat_x256`, `_100k` | `batch::from_matrix` (same three), checked and unchecked loops | plain loop | plain loop |
+//! | `batch_compose_x256`, `_100k` | `batch::compose` (all cores; one thread; scalar level), plain loop; `memory_floor` | plain loop | plain loop |
+//! | `batch_rotate_x256`, `_100k`  | `batch::apply` (same three), plain loop; `memory_floor` | plain loop | plain loop              |
+//! | `batch_mat3_to_quat_x256`, `_100k` | `batch::from_matrix` (same three; no `_1thread` at x256), checked and unchecked loops | plain loop | plain loop |
 //! | `rigid_compose`    | `RigidTransform * RigidTransform`         | `DAffine3 * DAffine3` | `Isometry3 * Isometry3`                   |
 //! | `rigid_apply`      | `RigidTransform::apply`                   | `DAffine3::transform_point3` | `Isometry3::transform_point`       |
 //! | `rigid_inverse`    | `RigidTransform::inverse`                 | `DAffine3::inverse`   | `Isometry3::inverse`                      |
@@ -53,7 +53,11 @@
 //!   elements), so at `N = 100_000` it runs on every core, while the glam/nalgebra loops are
 //!   single-threaded; the `quatkit_loop` entry is the single-threaded quatkit equivalent,
 //!   `quatkit_batch_1thread` the batch kernel in a one-thread rayon pool (SIMD per core), and
-//!   `quatkit_batch_scalar` the kernel forced to the scalar level (`simd::set_level`).
+//!   `quatkit_batch_scalar` the kernel forced to the scalar level (`simd::set_level`). The
+//!   `batch_*_x256` groups (256 elements, L1-resident, below the rayon threshold) run on the
+//!   calling thread: `quatkit_batch` is the per-core figure there (no `_1thread` entry), and
+//!   `memory_floor` (componentwise `a + b` over the same records) is the memory-traffic bound
+//!   that no kernel of these records can beat at `N = 100_000` (beyond L2).
 //! * Measurement is kept short (2 s per benchmark) so the whole run fits in a few minutes;
 //!   on a shared machine differences below ~10 % are noise.
 
@@ -352,21 +356,45 @@ fn bench_batch(g: &mut Group<'_>, id: &str, mut body: impl FnMut()) {
     g.bench_function(id, |bch| bch.iter(&mut body));
 }
 
-/// The batch kernel three ways: on every core, in a one-thread pool, and at the scalar level.
-fn bench_batch_kernel(g: &mut Group<'_>, mut kernel: impl FnMut() + Send) {
+/// The batch kernel over `n` elements three ways: on every core, in a one-thread pool, and
+/// at the scalar level. Below `batch::PARALLEL_THRESHOLD` the kernel runs on the calling
+/// thread anyway, and entering a pool (a wake-up of its thread, several µs) would swamp a
+/// call of a few hundred ns: there `quatkit_batch` is the one-thread figure and the scalar
+/// level runs without the pool too.
+fn bench_batch_kernel(g: &mut Group<'_>, n: usize, mut kernel: impl FnMut() + Send) {
     bench_batch(g, "quatkit_batch", &mut kernel);
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
-    bench_batch(g, "quatkit_batch_1thread", || one.install(&mut kernel));
     let detected = simd::level();
-    simd::set_level(simd::Level::Scalar).expect("the scalar level");
-    bench_batch(g, "quatkit_batch_scalar", || one.install(&mut kernel));
+    if n < batch::PARALLEL_THRESHOLD {
+        simd::set_level(simd::Level::Scalar).expect("the scalar level");
+        bench_batch(g, "quatkit_batch_scalar", &mut kernel);
+    } else {
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a one-thread pool");
+        bench_batch(g, "quatkit_batch_1thread", || one.install(&mut kernel));
+        simd::set_level(simd::Level::Scalar).expect("the scalar level");
+        bench_batch(g, "quatkit_batch_scalar", || one.install(&mut kernel));
+    }
     simd::set_level(detected).expect("the detected level");
 }
 
-fn batch_compose(c: &mut Criterion) {
+/// The memory traffic of a batch of `out[i] = f(a[i], b[i])` with no arithmetic to speak of:
+/// `out[i] = a[i] + b[i]` componentwise (the same bytes read and written as the kernel's), a
+/// floor no kernel of these records can go below once they no longer fit in cache.
+fn bench_memory_floor<const A: usize, const B: usize, const O: usize>(g: &mut Group<'_>, a: &[[f64; A]], b: &[[f64; B]], out: &mut [[f64; O]]) {
+    bench_batch(g, "memory_floor", || {
+        for ((o, x), y) in black_box(&mut *out).iter_mut().zip(black_box(a)).zip(black_box(b)) {
+            for (c, v) in o.iter_mut().enumerate() {
+                *v = x[c] + y[c];
+            }
+        }
+    });
+}
+
+/// `batch::compose` over `n` pairs beside plain loops: `batch_compose_x256` (L1-resident, one
+/// thread, the kernels' own speed) and `batch_compose_100k` (beyond L2: memory-bound).
+fn batch_compose_n(c: &mut Criterion, name: &str, n: usize) {
     let mut rng = rng();
-    let q1: Vec<[f64; 4]> = random_rotations(&mut rng, N).into_iter().map(Rotation::to_array).collect();
-    let q0: Vec<[f64; 4]> = random_rotations(&mut rng, N).into_iter().map(Rotation::to_array).collect();
+    let q1: Vec<[f64; 4]> = random_rotations(&mut rng, n).into_iter().map(Rotation::to_array).collect();
+    let q0: Vec<[f64; 4]> = random_rotations(&mut rng, n).into_iter().map(Rotation::to_array).collect();
     let r1: Vec<Rotation<f64>> = q1.iter().map(|&q| Rotation::from_quaternion_unchecked(q.into())).collect();
     let r0: Vec<Rotation<f64>> = q0.iter().map(|&q| Rotation::from_quaternion_unchecked(q.into())).collect();
     let g1: Vec<DQuat> = r1.iter().copied().map(to_glam_q).collect();
@@ -374,22 +402,22 @@ fn batch_compose(c: &mut Criterion) {
     let n1: Vec<na::UnitQuaternion<f64>> = r1.iter().copied().map(to_na_q).collect();
     let n0: Vec<na::UnitQuaternion<f64>> = r0.iter().copied().map(to_na_q).collect();
 
-    let mut out_q = vec![[0.0; 4]; N];
-    let mut out_r = vec![Rotation::identity(); N];
-    let mut out_g = vec![DQuat::IDENTITY; N];
-    let mut out_n = vec![na::UnitQuaternion::identity(); N];
+    let mut out_q = vec![[0.0; 4]; n];
+    let mut out_r = vec![Rotation::identity(); n];
+    let mut out_g = vec![DQuat::IDENTITY; n];
+    let mut out_n = vec![na::UnitQuaternion::identity(); n];
 
     // Sanity: every method gives the same products.
     batch::compose(&q1, &q0, &mut out_q).unwrap();
-    for i in (0..N).step_by(997) {
+    for i in (0..n).step_by(97) {
         assert_close("batch compose/loop", out_q[i], (r1[i] * r0[i]).to_array());
         assert_close("batch compose/glam", out_q[i], glam_q_array(g1[i] * g0[i]));
         assert_close("batch compose/nalgebra", out_q[i], na_q_array(&(n1[i] * n0[i])));
     }
 
-    let mut g = c.benchmark_group("batch_compose_100k");
-    g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(n as u64));
+    bench_batch_kernel(&mut g, n, || {
         batch::compose(black_box(&q1), black_box(&q0), black_box(&mut out_q)).unwrap();
     });
     bench_batch(&mut g, "quatkit_loop", || {
@@ -407,36 +435,44 @@ fn batch_compose(c: &mut Criterion) {
             *o = a * b;
         }
     });
+    bench_memory_floor(&mut g, &q1, &q0, &mut out_q);
     g.finish();
     black_box((&out_q, &out_r, &out_g, &out_n));
 }
 
-fn batch_rotate(c: &mut Criterion) {
+fn batch_compose(c: &mut Criterion) {
+    batch_compose_n(c, "batch_compose_x256", K);
+    batch_compose_n(c, "batch_compose_100k", N);
+}
+
+/// `batch::apply` over `n` pairs beside plain loops: `batch_rotate_x256` and
+/// `batch_rotate_100k`, as [`batch_compose_n`].
+fn batch_rotate_n(c: &mut Criterion, name: &str, n: usize) {
     let mut rng = rng();
-    let q: Vec<[f64; 4]> = random_rotations(&mut rng, N).into_iter().map(Rotation::to_array).collect();
-    let p: Vec<[f64; 3]> = random_vectors(&mut rng, N);
+    let q: Vec<[f64; 4]> = random_rotations(&mut rng, n).into_iter().map(Rotation::to_array).collect();
+    let p: Vec<[f64; 3]> = random_vectors(&mut rng, n);
     let r: Vec<Rotation<f64>> = q.iter().map(|&q| Rotation::from_quaternion_unchecked(q.into())).collect();
     let gq: Vec<DQuat> = r.iter().copied().map(to_glam_q).collect();
     let gp: Vec<DVec3> = p.iter().copied().map(to_glam_v).collect();
     let nq: Vec<na::UnitQuaternion<f64>> = r.iter().copied().map(to_na_q).collect();
     let np: Vec<na::Vector3<f64>> = p.iter().copied().map(to_na_v).collect();
 
-    let mut out_p = vec![[0.0; 3]; N];
-    let mut out_l = vec![[0.0; 3]; N];
-    let mut out_g = vec![DVec3::ZERO; N];
-    let mut out_n = vec![na::Vector3::zeros(); N];
+    let mut out_p = vec![[0.0; 3]; n];
+    let mut out_l = vec![[0.0; 3]; n];
+    let mut out_g = vec![DVec3::ZERO; n];
+    let mut out_n = vec![na::Vector3::zeros(); n];
 
     batch::apply(&q, &p, &mut out_p).unwrap();
-    for i in (0..N).step_by(997) {
+    for i in (0..n).step_by(97) {
         assert_close("batch apply/loop", out_p[i], r[i].apply(p[i]));
         assert_close("batch apply/glam", out_p[i], (gq[i] * gp[i]).to_array());
         let v = nq[i] * np[i];
         assert_close("batch apply/nalgebra", out_p[i], [v.x, v.y, v.z]);
     }
 
-    let mut g = c.benchmark_group("batch_rotate_100k");
-    g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || {
+    let mut g = c.benchmark_group(name);
+    g.throughput(Throughput::Elements(n as u64));
+    bench_batch_kernel(&mut g, n, || {
         batch::apply(black_box(&q), black_box(&p), black_box(&mut out_p)).unwrap();
     });
     bench_batch(&mut g, "quatkit_loop", || {
@@ -454,8 +490,14 @@ fn batch_rotate(c: &mut Criterion) {
             *o = a * b;
         }
     });
+    bench_memory_floor(&mut g, &q, &p, &mut out_p);
     g.finish();
     black_box((&out_p, &out_l, &out_g, &out_n));
+}
+
+fn batch_rotate(c: &mut Criterion) {
+    batch_rotate_n(c, "batch_rotate_x256", K);
+    batch_rotate_n(c, "batch_rotate_100k", N);
 }
 
 /// `batch::from_matrix` (checked) over `n` matrices, beside plain loops of quatkit's checked
@@ -480,7 +522,7 @@ fn batch_mat3_to_quat_n(c: &mut Criterion, name: &str, n: usize) {
 
     let mut g = c.benchmark_group(name);
     g.throughput(Throughput::Elements(n as u64));
-    bench_batch_kernel(&mut g, || {
+    bench_batch_kernel(&mut g, n, || {
         batch::from_matrix(black_box(&m), black_box(&mut out_q)).unwrap();
     });
     bench_batch(&mut g, "quatkit_loop_checked", || {
@@ -649,7 +691,7 @@ fn batch_rigid(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("batch_rigid_compose_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::compose(black_box(&fa), black_box(&fb), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::compose(black_box(&fa), black_box(&fb), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for ((o, &x), &y) in black_box(&mut out_t).iter_mut().zip(black_box(&a)).zip(black_box(&b)) {
             *o = x * y;
@@ -677,7 +719,7 @@ fn batch_rigid(c: &mut Criterion) {
     }
     let mut g = c.benchmark_group("batch_rigid_apply_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::apply(black_box(&fa), black_box(&p), black_box(&mut out_p)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::apply(black_box(&fa), black_box(&p), black_box(&mut out_p)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for ((o, &x), &y) in black_box(&mut out_l).iter_mut().zip(black_box(&a)).zip(black_box(&p)) {
             *o = x.apply(y);
@@ -697,7 +739,7 @@ fn batch_rigid(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("batch_rigid_inverse_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::inverse(black_box(&fa), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::inverse(black_box(&fa), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for (o, &x) in black_box(&mut out_t).iter_mut().zip(black_box(&a)) {
             *o = x.inverse();
@@ -709,7 +751,7 @@ fn batch_rigid(c: &mut Criterion) {
     let mut out_xi = vec![[0.0; 6]; N];
     let mut g = c.benchmark_group("batch_rigid_exp_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::from_exp_coords(black_box(&xi), black_box(&mut out_f)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::from_exp_coords(black_box(&xi), black_box(&mut out_f)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for (o, &x) in black_box(&mut out_t).iter_mut().zip(black_box(&xi)) {
             *o = se3::exp(x).unwrap();
@@ -718,7 +760,7 @@ fn batch_rigid(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("batch_rigid_log_100k");
     g.throughput(Throughput::Elements(N as u64));
-    bench_batch_kernel(&mut g, || batch::rigid::as_exp_coords(black_box(&fa), black_box(&mut out_xi)).unwrap());
+    bench_batch_kernel(&mut g, N, || batch::rigid::as_exp_coords(black_box(&fa), black_box(&mut out_xi)).unwrap());
     bench_batch(&mut g, "quatkit_loop", || {
         for (o, &x) in black_box(&mut out_xi).iter_mut().zip(black_box(&a)) {
             *o = se3::log(x);
