@@ -4,7 +4,7 @@
 //! `cos` and `atan2`; norms are summed directly where [`direct_norm_ok`] allows it (or are
 //! exactly 0), and the other lanes take the scalar method.
 
-use super::math::{atan2, sin_cos, sinc_with};
+use super::math::{atan2, sin_cos, sinc_with, two_sum};
 use super::rotation::direct_norm_ok;
 use super::run::{Kernel1, Kernel2};
 use super::lanes::{max_abs, minus, plus, scale, sum_squares, xor_signs};
@@ -29,14 +29,6 @@ fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
 pub(crate) fn norm<S: Simd, T: Real, const N: usize>(v: [V<S, T>; N]) -> (V<S, T>, M<S, T>) {
     let n2 = sum_squares(v);
     (n2.sqrt(), direct_norm_ok(n2) | max_abs(v).eq(n2.lit(0.0)))
-}
-
-/// Knuth's TwoSum: `(a + b, its rounding error)`.
-#[inline(always)]
-fn two_sum<S: Simd, T: Real>(a: V<S, T>, b: V<S, T>) -> (V<S, T>, V<S, T>) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
 }
 
 /// `‖φ‖` to about half an ulp (the scalar `f32` path sums in `f64`; the angle's error is

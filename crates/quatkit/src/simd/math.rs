@@ -34,6 +34,14 @@ fn is_f64<T: Real>() -> bool {
     T::epsilon() < T::lit(1e-10)
 }
 
+/// `a + b` and its rounding error (Knuth's TwoSum, lane by lane; as the scalar `two_sum`).
+#[inline(always)]
+pub(crate) fn two_sum<S: Simd, T: Real>(a: V<S, T>, b: V<S, T>) -> (V<S, T>, V<S, T>) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
 /// Horner's scheme `c[0] + z (c[1] + z (…))`, fused.
 #[inline(always)]
 pub(crate) fn horner<S: Simd, T: Real>(z: V<S, T>, c: &[f64]) -> V<S, T> {

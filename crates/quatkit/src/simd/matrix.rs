@@ -16,6 +16,7 @@
 //! an `f32` sum to decide, goes to the scalar method, which makes the result or the error.
 
 use super::lanes::{divide, sum_squares, xor_signs};
+use super::math::two_sum;
 use super::rotation::direct_norm_ok;
 use super::run::Kernel1;
 use super::{M, V};
@@ -27,14 +28,6 @@ use pulp::Simd;
 
 type Q<S, T> = [V<S, T>; 4];
 type Mat<S, T> = [[V<S, T>; 3]; 3];
-
-/// `a + b` and its rounding error (Knuth's TwoSum), as the scalar `two_sum`.
-#[inline(always)]
-fn two_sum<S: Simd, T: Real>(a: V<S, T>, b: V<S, T>) -> (V<S, T>, V<S, T>) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
 
 /// `w + x + y + z` with compensation, as the scalar `sum4`.
 #[inline(always)]
