@@ -91,7 +91,8 @@ _report(unchanged=_same, resize=_raised)
 
 
 class TestMemorySafety:
-    @pytest.mark.parametrize("n", [10, 10**5])
+    # 10**5 quaternions live in a Vec, 2·10**5 (6.4 MB, from 4 MiB on) in a memory map
+    @pytest.mark.parametrize("n", [10, 10**5, 2 * 10**5])
     @pytest.mark.parametrize("source", ARRAY_SOURCES, ids=SOURCE_IDS)
     def test_resizing_a_handed_out_array_leaves_the_object_intact(self, source, n):
         """A.1: ``a.resize((1, 4), refcheck=False)`` on any array handed out either raises
@@ -138,6 +139,36 @@ class TestMemorySafety:
             assert np.array_equal(b, a), f"a write through a handed-out array changed the {type(o).__name__}"
             if isinstance(o, Rotation):
                 assert_unit_rotation(o)
+
+    def test_reused_result_maps_are_overwritten_whole(self):
+        """A.3: results from 4 MiB on live in memory maps, and the maps of dropped results are
+        kept and reused by the next ones: whichever results stay alive, and whatever a reused
+        map held before (other operations, element widths, sizes), every result equals the same
+        operation computed in small pieces (below 4 MiB: fresh heap memory)."""
+        n = (4 << 20) // 32 + 4321
+        a, b = Rotation.random(n, rng=1), Rotation.random(n, rng=2)
+        v = np.random.default_rng(3).standard_normal((n, 3))
+
+        def in_pieces(f, k=20_000):
+            return np.concatenate([f(slice(i, i + k)) for i in range(0, n, k)])
+
+        ops = {
+            "a * b": (lambda: (a * b).as_quat(), lambda s: (a[s] * b[s]).as_quat()),
+            "b.inv()": (lambda: b.inv().as_quat(), lambda s: b[s].inv().as_quat()),
+            "a.as_matrix()": (lambda: a.as_matrix(), lambda s: a[s].as_matrix()),
+            "a.apply(v)": (lambda: a.apply(v), lambda s: a[s].apply(v[s])),
+            "random": (lambda: Rotation.random(n, rng=4).as_quat(), None),
+        }
+        want = {name: (in_pieces(piece) if piece else whole()) for name, (whole, piece) in ops.items()}
+        alive = []
+        for step in range(12):
+            for k, (name, (whole, _)) in enumerate(ops.items()):
+                got = whole()
+                assert np.array_equal(got, want[name]), f"step {step}: {name} differs from the same in pieces"
+                if (step + k) % 3 == 0:
+                    alive.append(got)  # some results stay alive, holding their maps
+            del alive[: max(0, len(alive) - 5)]
+
 
 
 # =======================================================================================

@@ -436,7 +436,7 @@ def test_fuzz_operations(name, data):
 
 
 def test_large_results_of_every_width():
-    """Results from 32 MiB on live in a memory map: elements of 56 (transforms), 48 (exp
+    """Results from 4 MiB on live in a memory map: elements of 56 (transforms), 48 (exp
     coordinates), 64 (dual quaternions) and 288 bytes (6×6 matrices) must tile it exactly."""
     n = (32 << 20) // 48 + 1
     xi = np.zeros((n, 6))

@@ -1,75 +1,75 @@
 //! Result buffers: where a kernel's output lives, owned by Rust.
 //!
-//! Results are a `Vec` filled by [`Append`] (each element written once, no zero fill); from
-//! 4 MiB (NumPy's threshold) its untouched capacity is advised to use transparent huge pages,
-//! as NumPy does for its arrays: a 2 MiB page costs one fault where 4 KiB pages cost 512
-//! (measured: 16 faults per 32 MB result instead of ~300, the same as NumPy). From 32 MiB
-//! (where malloc itself maps fresh memory) a result is an anonymous huge-page memory map
-//! whose pages the kernel writes in place. Both allocate fallibly: `MemoryError`.
+//! A result below 4 MiB is a `Vec` (its spare capacity written in place, see [`Spare`]). From
+//! 4 MiB (NumPy's threshold for advising huge pages) it is an anonymous memory map whose data
+//! starts on a 2 MiB boundary, advised to use transparent huge pages as NumPy does for its
+//! arrays (one fault per 2 MiB instead of per 4 KiB). Both allocate fallibly: `MemoryError`.
 //!
 //! A fresh map costs the operating system a zeroing pass over every page on first touch
-//! (`as_matrix` of 10⁶ rotations: 72 MB, more than half its time). So the map of the last
-//! large result dropped (up to [`SPARE_MAX_BYTES`]) is kept and serves the next result of a
-//! similar size — what malloc does for heap blocks below 32 MiB. Its old contents are
-//! overwritten: every kernel writes every element of its output.
+//! (`as_matrix` of 10⁶ rotations: 72 MB, more than half its time). So the maps of the last
+//! large results dropped (up to [`SPARE_MAPS`] of them, [`SPARE_MAX_BYTES`] in all) are kept
+//! and serve the next results of similar sizes — what malloc does with the heap blocks it
+//! reuses, but on huge pages, and with no zeroing by us either: a map's pages are initialised
+//! memory, which the kernel overwrites in place (every kernel writes every element of its
+//! output). Measured on 10⁶ compositions (32 MB, below glibc's 32 MiB mmap threshold, so
+//! before this a reused heap block zeroed 16 KiB at a time and on 4 KiB pages): 4.7–5.4 ms →
+//! 3.3–3.4 ms (`bench/bench_ops.py`).
 
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
 use pyo3::prelude::*;
-use quatkit::batch::{run_length, Append, Output, Slots, Uninit};
-use rayon::prelude::*;
+use quatkit::batch::{in_runs, Append, Output, Slots, Uninit};
 use std::mem::MaybeUninit;
 use quatkit::Error;
 use std::marker::PhantomData;
 
-/// From this size on, results get a huge-page memory map (where malloc would map fresh
-/// 4 KiB pages anyway: glibc's largest dynamic mmap threshold on 64-bit).
-const MAP_THRESHOLD_BYTES: usize = 32 << 20;
-
-/// From this size on, heap results are advised to use huge pages, as NumPy does for its own
-/// arrays (`1 << 22`): one fault per 2 MiB instead of per 4 KiB, taken by the threads that write.
-const HUGE_PAGE_ADVICE_BYTES: usize = 1 << 22;
-
-/// Asks the kernel to back the (not yet touched) memory of `spare` with transparent huge pages.
-#[cfg(target_os = "linux")]
-fn advise_huge_pages<E>(spare: &mut [std::mem::MaybeUninit<E>]) {
-    let start = spare.as_mut_ptr() as usize;
-    let end = start + std::mem::size_of_val(spare);
-    let first = start.next_multiple_of(HUGE_PAGE); // madvise wants page-aligned ranges
-    if first < end {
-        let len = (end - first) / HUGE_PAGE * HUGE_PAGE;
-        // SAFETY: [first, first + len) lies inside the allocation `spare` borrows mutably, and
-        // MADV_HUGEPAGE is advisory (it changes how untouched pages are backed, never contents).
-        let _ = unsafe { libc::madvise(first as *mut libc::c_void, len, libc::MADV_HUGEPAGE) };
-    }
-}
-
-#[cfg(not(target_os = "linux"))]
-fn advise_huge_pages<E>(_spare: &mut [std::mem::MaybeUninit<E>]) {}
+/// From this size on, results get a huge-page memory map (NumPy advises huge pages from the
+/// same size, `1 << 22`).
+const MAP_THRESHOLD_BYTES: usize = 4 << 20;
 
 /// Transparent huge pages are 2 MiB: the data starts at that alignment inside the map.
 const HUGE_PAGE: usize = 2 << 20;
 
-/// The largest map kept for reuse after its result is dropped (at most one is kept).
+/// The most maps kept for reuse after their results are dropped: enough for a loop that
+/// keeps a few large results alive while it makes the next ones (`c = a * b` drops the old
+/// `c` only after the new one is made).
+pub const SPARE_MAPS: usize = 4;
+
+/// The most memory the kept maps hold together (the oldest go first).
 pub const SPARE_MAX_BYTES: usize = 256 << 20;
 
-/// The map of the last large result dropped, waiting for the next one.
-static SPARE_MAP: std::sync::Mutex<Option<MmapMut>> = std::sync::Mutex::new(None);
+/// The maps of the last large results dropped, oldest first, waiting for the next ones.
+static SPARE: std::sync::Mutex<Vec<MmapMut>> = std::sync::Mutex::new(Vec::new());
 
-/// An anonymous memory map of at least `len` bytes: the spare one if it fits (not more than
-/// twice too large), else a new one.
+/// An anonymous memory map of at least `len` bytes: the smallest kept one that fits (and is
+/// not more than twice too large), else a new one.
 fn map_of(len: usize) -> std::io::Result<MmapMut> {
-    if let Ok(mut spare) = SPARE_MAP.try_lock() {
-        if spare.as_ref().is_some_and(|m| m.len() >= len && m.len() / 2 <= len) {
-            if let Some(map) = spare.take() {
-                return Ok(map);
-            }
+    if let Ok(mut spare) = SPARE.try_lock() {
+        let fits = spare.iter().enumerate().filter(|(_, m)| m.len() >= len && m.len() / 2 <= len).min_by_key(|(_, m)| m.len());
+        if let Some((i, _)) = fits {
+            return Ok(spare.remove(i));
         }
     }
     MmapMut::map_anon(len)
 }
 
-/// The memory map of a large result: given back as the spare map when dropped.
+/// Keeps `map` for the next large result, dropping (unmapping) the oldest kept maps beyond
+/// [`SPARE_MAPS`] or [`SPARE_MAX_BYTES`]; a map larger than that is unmapped at once.
+fn keep(map: MmapMut) {
+    if map.len() > SPARE_MAX_BYTES {
+        return;
+    }
+    let Ok(mut spare) = SPARE.try_lock() else { return };
+    spare.push(map);
+    let mut evicted = Vec::new();
+    while spare.len() > SPARE_MAPS || spare.iter().map(|m| m.len()).sum::<usize>() > SPARE_MAX_BYTES {
+        evicted.push(spare.remove(0));
+    }
+    drop(spare);
+    drop(evicted); // unmapped outside the lock
+}
+
+/// The memory map of a large result: kept for the next ones when dropped ([`keep`]).
 pub struct ResultMap(Option<MmapMut>);
 
 impl std::ops::Deref for ResultMap {
@@ -89,12 +89,7 @@ impl std::ops::DerefMut for ResultMap {
 impl Drop for ResultMap {
     fn drop(&mut self) {
         if let Some(map) = self.0.take() {
-            if map.len() <= SPARE_MAX_BYTES {
-                if let Ok(mut spare) = SPARE_MAP.try_lock() {
-                    // the map it replaces (if any) is unmapped when dropped here
-                    *spare = Some(map);
-                }
-            }
+            keep(map);
         }
     }
 }
@@ -145,9 +140,6 @@ impl<E: bytemuck::Pod> Buffer<E> {
         if bytes < MAP_THRESHOLD_BYTES {
             let mut v = Vec::new();
             v.try_reserve_exact(n).map_err(|_| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
-            if bytes >= HUGE_PAGE_ADVICE_BYTES {
-                advise_huge_pages(v.spare_capacity_mut());
-            }
             let mut filled = false;
             let slots = v.spare_capacity_mut().get_mut(..n).ok_or_else(|| BufferError::Memory(out_of_memory::<E>(ctx, n)))?;
             kernel(Dest::Spare(Spare { slots, filled: &mut filled })).map_err(BufferError::Kernel)?;
@@ -303,12 +295,7 @@ impl<E: Send + bytemuck::Zeroable> Output<E> for Dest<'_, E> {
                         fill(&mut state, base + k * piece, zeroed(slots));
                     }
                 };
-                let chunk = run_length(parallel_from);
-                if slots.len() < parallel_from {
-                    run(0, slots);
-                } else {
-                    slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
-                }
+                in_runs(slots, parallel_from, run);
                 *filled = true;
                 Ok(())
             }

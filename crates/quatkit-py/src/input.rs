@@ -314,10 +314,10 @@ pub fn finite_as<T: Elem>(x: f64, what: &str) -> PyResult<T> {
 
 /// `ValueError` naming `what` and the first bad element unless every value is finite.
 pub fn check_finite<T: Elem>(values: &[T], k: usize, shape: &[usize], what: &str) -> PyResult<()> {
-    // a branch-free pass first (it vectorises; the early-exit search does not, and was 15 % of
-    // a 10⁶-point RigidTransform.apply); the element is searched for only when it fails
-    let max = <T as num_traits::Float>::max_value();
-    if values.chunks(256).all(|c| c.iter().fold(true, |ok, &v| ok & (num_traits::Float::abs(v) <= max))) {
+    // the core's branch-free (and, for large inputs, parallel) pass first: the early-exit
+    // search does not vectorise and was 15 % of a 10⁶-point RigidTransform.apply; the element
+    // is searched for only when it fails
+    if quatkit::batch::all_finite(values) {
         return Ok(());
     }
     if let Some(p) = values.iter().position(|v| !v.is_finite()) {

@@ -25,9 +25,8 @@
 //! | `se3` | the SE(3) toolkit: hat/vee, exp/log, adjoints, Jacobians, ⊕/⊖ |
 //!
 //! Safety: no panic crosses into Python (allocation failure is `MemoryError`, impossible
-//! shapes `ValueError`). Four `unsafe` expressions, each with its SAFETY comment: lending
-//! Rust-owned memory to NumPy (`storage::lend_to_numpy`), the huge-page advice for large
-//! results (`buffer::advise_huge_pages`, an advisory `madvise`), the view of just-zeroed
+//! shapes `ValueError`). Three `unsafe` expressions, each with its SAFETY comment: lending
+//! Rust-owned memory to NumPy (`storage::lend_to_numpy`), the view of just-zeroed
 //! spare capacity as elements (`buffer::zeroed`), and the length of a result `Vec` whose
 //! spare capacity a kernel wrote in place (`Buffer::fill`, after its output reports every
 //! slot written).

@@ -39,6 +39,25 @@ pub fn run_length(parallel_from: usize) -> usize {
     (parallel_from / 2).clamp(1024, CHUNK)
 }
 
+/// Runs `run(start, part)` over `items` cut into runs of work: the whole of it on this thread
+/// below `parallel_from` elements, else runs of [`run_length`] on rayon's threads (`start`
+/// is the index of a run's first element). Every output that is a slice of elements or of
+/// slots splits its work this way.
+///
+/// ```
+/// let mut v = vec![0usize; 5000];
+/// quatkit::batch::in_runs(&mut v, 2048, |start, part| part.iter_mut().enumerate().for_each(|(j, x)| *x = start + j));
+/// assert!(v.iter().enumerate().all(|(i, &x)| x == i));
+/// ```
+pub fn in_runs<E: Send>(items: &mut [E], parallel_from: usize, run: impl Fn(usize, &mut [E]) + Sync + Send) {
+    if items.len() < parallel_from {
+        run(0, items);
+    } else {
+        let chunk = run_length(parallel_from);
+        items.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
+    }
+}
+
 /// Elements per block of [`Output::write_blocks_from`]'s default and of [`Append`].
 pub const BLOCK: usize = 512;
 
@@ -190,12 +209,7 @@ impl<O: Send> Output<O> for &mut [O] {
             let mut state = init();
             chunk.iter_mut().enumerate().for_each(|(j, o)| *o = f(&mut state, base + j));
         };
-        let chunk = run_length(parallel_from);
-        if self.len() < parallel_from {
-            run(0, self);
-        } else {
-            self.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
-        }
+        in_runs(self, parallel_from, run);
         Ok(())
     }
 
@@ -208,12 +222,7 @@ impl<O: Send> Output<O> for &mut [O] {
     where
         O: Copy + Default,
     {
-        let chunk = run_length(parallel_from);
-        if self.len() < parallel_from {
-            fill(&mut init(), 0, self);
-        } else {
-            self.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| fill(&mut init(), c * chunk, part));
-        }
+        in_runs(self, parallel_from, |start, part| fill(&mut init(), start, part));
         Ok(())
     }
 }
@@ -388,12 +397,7 @@ impl<O: Send> Output<O> for Uninit<'_, O> {
                 o.write(f(&mut state, base + j));
             });
         };
-        let chunk = run_length(parallel_from);
-        if self.slots.len() < parallel_from {
-            run(0, self.slots);
-        } else {
-            self.slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
-        }
+        in_runs(self.slots, parallel_from, run);
         *self.filled = true;
         Ok(())
     }
@@ -419,12 +423,7 @@ impl<O: Send> Output<O> for Uninit<'_, O> {
                 });
             }
         };
-        let chunk = run_length(parallel_from);
-        if self.slots.len() < parallel_from {
-            run(0, self.slots);
-        } else {
-            self.slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
-        }
+        in_runs(self.slots, parallel_from, run);
         *self.filled = true;
         Ok(())
     }
@@ -439,12 +438,7 @@ impl<O: Send> Output<O> for Uninit<'_, O> {
             fill(base, &mut slots);
             slots.finish();
         };
-        let chunk = run_length(parallel_from);
-        if self.slots.len() < parallel_from {
-            run(0, self.slots);
-        } else {
-            self.slots.par_chunks_mut(chunk).enumerate().for_each(|(c, part)| run(c * chunk, part));
-        }
+        in_runs(self.slots, parallel_from, run);
         *self.filled = true;
         Ok(())
     }

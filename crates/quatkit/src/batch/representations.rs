@@ -2,7 +2,6 @@
 //! parameters, Gibbs vectors, shortest arcs, and the mean of groups of rotations.
 //! Conventions and errors as in the [parent module](super).
 
-use super::checked::AllFinite;
 use super::kernel::{map1, try_map1, try_map2, try_map_index};
 use crate::convert::euler::EulerSequence;
 use super::output::Output;
@@ -29,7 +28,7 @@ pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: impl Output<[T
     }
     // the angles checked once, by a branch-free pass (the element searched for only on
     // failure, its error the scalar method's), then no `Result` per element
-    if !angles.chunks(256).all(|c| c.iter().fold(true, |ok, a| ok & a.all_finite_flag())) {
+    if !super::all_finite(angles) {
         let e = angles.iter().position(|a| !a.is_finite()).unwrap_or(0) / n.max(1);
         if let Err(err) = Rotation::from_euler_seq(seq, &angles[e * n..(e + 1) * n]) {
             return Err(err.at(e));
@@ -48,7 +47,7 @@ pub fn to_euler<T: Real>(seq: EulerSequence, q: &[[T; 4]], out: impl Output<[T; 
     Rotation::<T>::identity().to_euler_seq(seq)?;
     let locks = AtomicUsize::new(0);
     map1(("q", q), out, |q| {
-        let e = rot(q).to_euler_seq(seq).expect("a 3-axis sequence, checked above");
+        let e = rot(q).to_checked_euler(seq);
         if e.gimbal_lock {
             locks.fetch_add(1, Ordering::Relaxed);
         }

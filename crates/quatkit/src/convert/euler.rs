@@ -133,9 +133,14 @@ pub struct Euler<T> {
 #[inline]
 fn axis_rotation<T: Real>(axis: u8, angle: T) -> Quaternion<T> {
     let (s, c) = (angle * T::lit(0.5)).sin_cos();
-    let mut q = [c, T::zero(), T::zero(), T::zero()];
-    q[axis as usize + 1] = s;
-    Quaternion::from_array(q)
+    let z = T::zero();
+    // one arm per axis, not `q[axis + 1] = s`: a store at a run-time index followed by the
+    // whole quaternion's load stalls store forwarding (~15 cycles per element, perf)
+    match axis {
+        0 => Quaternion::new(c, s, z, z),
+        1 => Quaternion::new(c, z, s, z),
+        _ => Quaternion::new(c, z, z, s),
+    }
 }
 
 /// `q (c + s e_k)` (`on_right`) or `(c + s e_k) q`: the Hamilton product with the rotation
@@ -143,16 +148,20 @@ fn axis_rotation<T: Real>(axis: u8, angle: T) -> Quaternion<T> {
 /// and `(i, j, k)` cyclic, `v × e_k = v_j e_i − v_i e_j` (and `e_k × v` its negative), so
 /// `q (c + s e_k) = [c w − s v_k, c v + s w e_k + s v × e_k]`: 8 multiplications instead of
 /// the 16 of a full product, whose other terms are exact zeros.
+///
+/// One arm per axis (the sequence is the same for a whole batch, so the branch is predicted):
+/// components picked at run-time indices went through the stack and stalled store
+/// forwarding (perf: half of a batch's time outside `sincos`).
 #[inline]
-fn times_axis<T: Real>(q: Quaternion<T>, k: usize, c: T, s: T, on_right: bool) -> Quaternion<T> {
-    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-    let v = [q.x, q.y, q.z];
-    let cross = if on_right { s } else { -s };
-    let mut out = [T::zero(); 3];
-    out[k] = c * v[k] + s * q.w;
-    out[i] = c * v[i] + cross * v[j];
-    out[j] = c * v[j] - cross * v[i];
-    Quaternion::new(c * q.w - s * v[k], out[0], out[1], out[2])
+fn times_axis<T: Real>(q: Quaternion<T>, k: u8, c: T, s: T, on_right: bool) -> Quaternion<T> {
+    // the coefficient of v × e_k (on the right) or of e_k × v = −v × e_k (on the left)
+    let t = if on_right { s } else { -s };
+    let Quaternion { w, x, y, z } = q;
+    match k {
+        0 => Quaternion::new(c * w - s * x, c * x + s * w, c * y + t * z, c * z - t * y),
+        1 => Quaternion::new(c * w - s * y, c * x - t * z, c * y + s * w, c * z + t * x),
+        _ => Quaternion::new(c * w - s * z, c * x + t * y, c * y - t * x, c * z + s * w),
+    }
 }
 
 /// `x` wrapped into `(−π, π]`, for `x ∈ (−3π, 3π]`, subtracting 2π in two parts so that no
@@ -209,7 +218,7 @@ impl<T: Real> Rotation<T> {
     /// [`from_euler_seq`](Self::from_euler_seq) for angles already checked: `seq.len()` of
     /// them, all finite (the batch form checks a whole batch once, and then needs no `Result`
     /// per element).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn from_checked_euler(seq: EulerSequence, angles: &[T]) -> Self {
         let Some((&first, rest)) = seq.axes().split_first() else {
             return Rotation::identity();
@@ -218,7 +227,7 @@ impl<T: Real> Rotation<T> {
         for (&axis, &a) in rest.iter().zip(&angles[1..]) {
             let (s, c) = (a * T::lit(0.5)).sin_cos();
             // intrinsic: each new rotation about a moved axis multiplies on the right
-            q = times_axis(q, usize::from(axis), c, s, seq.intrinsic);
+            q = times_axis(q, axis, c, s, seq.intrinsic);
         }
         Rotation::from_product(q)
     }
@@ -244,6 +253,16 @@ impl<T: Real> Rotation<T> {
                 message: format!("sequence {seq} must have 3 axes to be solved for"),
             });
         }
+        Ok(self.to_checked_euler(seq))
+    }
+
+    /// [`to_euler_seq`](Self::to_euler_seq) for a sequence already known to have 3 axes (the
+    /// batch form checks it once). Always inlined: called out of line, the quaternion went
+    /// to it through the stack in 8-byte stores reloaded 16 bytes wide, and the store-forwarding
+    /// stall was a third of the batch's time outside `atan2`/`hypot` (perf).
+    #[inline(always)]
+    pub(crate) fn to_checked_euler(self, seq: EulerSequence) -> Euler<T> {
+        debug_assert_eq!(seq.len(), 3);
         // Work on the extrinsic sequence (i, j, k); intrinsic "ABC" is extrinsic "cba".
         let [mut i, j, mut k] = seq.axes.map(usize::from);
         if seq.intrinsic {
@@ -290,7 +309,7 @@ impl<T: Real> Rotation<T> {
         first = wrap(first);
         third = wrap(third);
         let angles = if seq.intrinsic { [third, beta, first] } else { [first, beta, third] };
-        Ok(Euler { angles, gimbal_lock: lock })
+        Euler { angles, gimbal_lock: lock }
     }
 }
 
