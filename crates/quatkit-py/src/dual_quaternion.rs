@@ -32,7 +32,7 @@ use quatkit::Error;
 /// ``+``, ``−`` and ``*`` (the dual-quaternion product, and products with real numbers)
 /// broadcast like NumPy; float32 stays float32, mixing precisions is a ``TypeError``.
 /// Indexing, ``len``, iteration, pickling and ``copy`` work as for arrays.
-#[pyclass(name = "DualQuaternion", module = "quatkit", frozen, freelist = 32)]
+#[pyclass(name = "DualQuaternion", module = "quatkit", frozen)]
 pub struct PyDualQuaternion {
     pub data: DualQuats,
 }

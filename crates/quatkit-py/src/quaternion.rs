@@ -36,7 +36,7 @@ use quatkit::Error;
 /// float64 are never mixed: combining them is a ``TypeError``; use ``astype``.
 ///
 /// Quaternion algebra does not identify ``q`` with ``-q``; for rotations see ``Rotation``.
-#[pyclass(name = "Quaternion", module = "quatkit", frozen, freelist = 32)]
+#[pyclass(name = "Quaternion", module = "quatkit", frozen)]
 pub struct PyQuaternion {
     pub data: Quats,
 }

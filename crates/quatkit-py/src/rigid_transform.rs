@@ -41,7 +41,7 @@ use quatkit::{Quaternion, RigidTransform, Rotation};
 ///
 /// Batches follow NumPy broadcasting; indexing, slicing, ``len``, iteration, pickling and
 /// ``copy`` work as for arrays. float32 stays float32; mixing precisions is a ``TypeError``.
-#[pyclass(name = "RigidTransform", module = "quatkit", frozen, freelist = 32)]
+#[pyclass(name = "RigidTransform", module = "quatkit", frozen)]
 pub struct PyRigidTransform {
     pub data: Transforms,
 }

@@ -38,7 +38,7 @@ use std::borrow::Cow;
 ///
 /// Batches follow NumPy broadcasting; indexing, slicing, ``len``, iteration, pickling and
 /// ``copy`` work as for arrays. float32 stays float32; mixing precisions is a ``TypeError``.
-#[pyclass(name = "Rotation", module = "quatkit", frozen, freelist = 32)]
+#[pyclass(name = "Rotation", module = "quatkit", frozen)]
 pub struct PyRotation {
     pub data: Quats,
 }
