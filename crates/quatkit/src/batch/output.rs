@@ -227,57 +227,39 @@ impl<O: Send> Output<O> for &mut [O] {
     }
 }
 
-impl<O: Send, const N: usize> Output<O> for &mut [O; N] {
-    fn len(&self) -> usize {
-        N
-    }
+/// Outputs that are a slice underneath (`&mut [O; N]`, `&mut Vec<O>`): every method is the
+/// slice's.
+macro_rules! output_as_slice {
+    ($([$($generics:tt)*] $output:ty),+) => {$(
+        impl<$($generics)*> Output<O> for $output {
+            fn len(&self) -> usize {
+                self.as_slice().len()
+            }
 
-    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
-        self.as_mut_slice().write_each_with(init, f)
-    }
+            fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+                self.as_mut_slice().write_each_with(init, f)
+            }
 
-    fn write_each_with_from<S>(self, parallel_from: usize, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
-        self.as_mut_slice().write_each_with_from(parallel_from, init, f)
-    }
+            fn write_each_with_from<S>(self, parallel_from: usize, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
+                self.as_mut_slice().write_each_with_from(parallel_from, init, f)
+            }
 
-    fn write_blocks_with_from<S>(
-        self,
-        parallel_from: usize,
-        init: impl Fn() -> S + Sync + Send,
-        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
-    ) -> Result<(), Error>
-    where
-        O: Copy + Default,
-    {
-        self.as_mut_slice().write_blocks_with_from(parallel_from, init, fill)
-    }
+            fn write_blocks_with_from<S>(
+                self,
+                parallel_from: usize,
+                init: impl Fn() -> S + Sync + Send,
+                fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
+            ) -> Result<(), Error>
+            where
+                O: Copy + Default,
+            {
+                self.as_mut_slice().write_blocks_with_from(parallel_from, init, fill)
+            }
+        }
+    )+};
 }
 
-impl<O: Send> Output<O> for &mut Vec<O> {
-    fn len(&self) -> usize {
-        Vec::len(self)
-    }
-
-    fn write_each_with<S>(self, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
-        self.as_mut_slice().write_each_with(init, f)
-    }
-
-    fn write_each_with_from<S>(self, parallel_from: usize, init: impl Fn() -> S + Sync + Send, f: impl Fn(&mut S, usize) -> O + Sync + Send) -> Result<(), Error> {
-        self.as_mut_slice().write_each_with_from(parallel_from, init, f)
-    }
-
-    fn write_blocks_with_from<S>(
-        self,
-        parallel_from: usize,
-        init: impl Fn() -> S + Sync + Send,
-        fill: impl Fn(&mut S, usize, &mut [O]) + Sync + Send,
-    ) -> Result<(), Error>
-    where
-        O: Copy + Default,
-    {
-        self.as_mut_slice().write_blocks_with_from(parallel_from, init, fill)
-    }
-}
+output_as_slice!([O: Send, const N: usize] &mut [O; N], [O: Send] &mut Vec<O>);
 
 /// `len` new elements to push onto `vec`: the output of a kernel when there is no buffer
 /// yet. The capacity is reserved with `try_reserve_exact`, so an impossible size is
