@@ -13,7 +13,8 @@
 //! memory, which the kernel overwrites in place (every kernel writes every element of its
 //! output). Measured on 10⁶ compositions (32 MB, below glibc's 32 MiB mmap threshold, so
 //! before this a reused heap block zeroed 16 KiB at a time and on 4 KiB pages): 4.7–5.4 ms →
-//! 3.3–3.4 ms (`bench/bench_ops.py`).
+//! 3.3–3.4 ms, the two builds alternated, best of 2 s of `a * b` each (`bench/bench_ops.py`
+//! times the same call among the others).
 
 use crate::errors::out_of_memory;
 use memmap2::MmapMut;
@@ -216,8 +217,8 @@ pub enum Dest<'a, E> {
 }
 
 /// The spare capacity of a new `Vec` as an output: elements written one by one, and runs of
-/// [`Slots`], go through the core's [`Uninit`] (written directly); block kernels get the slots a piece at a time ([`PIECE_BYTES`]), zeroed
-/// just before the kernel overwrites them (so in L1), and write them as a plain `&mut [E]`,
+/// [`Slots`], go through the core's [`Uninit`] (written directly); block kernels get the
+/// slots a piece at a time ([`PIECE_BYTES`]), zeroed just before the kernel overwrites them (so in L1), and write them as a plain `&mut [E]`,
 /// as they write any buffer. (The core's `Uninit` fills a stack block and copies it; measured on
 /// 10⁶ compositions into warm memory, one thread: 13.1 ns per element against 8.4 for a
 /// buffer written in place.) `filled` is set once every slot has been written.
