@@ -530,14 +530,17 @@ impl PyRotation {
 
     /// ``r1 * r0``: the composition "``r0`` first, then ``r1``", the Hamilton product
     /// ``q1 q0`` (broadcast), with ``R(q1 q0) = R(q1) R(q0)``; unit to 2 ulp.
-    fn __mul__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+    fn __mul__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        // `slf: &Bound<Self>`, not `&self`: pyo3 then checks the left operand's type without
+        // building a borrow guard (an out-of-line call per product)
         const CTX: &str = "Rotation *";
+        let py = slf.py();
         let Ok(o) = other.cast::<PyRotation>() else {
             return Ok(py.NotImplemented());
         };
-        let b = &o.get().data;
+        let (a, b) = (&slf.get().data, &o.get().data);
         // fast path: one and one, float64
-        if let (Quats::F64(x), Quats::F64(y)) = (&self.data, b) {
+        if let (Quats::F64(x), Quats::F64(y)) = (a, b) {
             if let (Some(p), Some(q)) = (x.single(), y.single()) {
                 return Ok(Py::new(py, wrap(Batch::one((rot(p) * rot(q)).to_array())))?.into_any());
             }
@@ -546,7 +549,7 @@ impl PyRotation {
             let (shape, a, b) = pair(CTX, (x.items(), x.shape()), (y.items(), y.shape()))?;
             Ok(wrap(quats(py, CTX, &shape, |o| batch::compose(&a, &b, o))?))
         }
-        let r = same_precision!(CTX, &self.data, b, |x, y| typed(py, x, y))?;
+        let r = same_precision!(CTX, a, b, |x, y| typed(py, x, y))?;
         Ok(Py::new(py, r)?.into_any())
     }
 
