@@ -11,6 +11,8 @@ c = tan(pi/8), pi/4 and pi/2, and the three-part split of pi/2 for sin/cos (Cody
 """
 import sys
 
+import struct
+
 import mpmath as mp
 
 mp.mp.dps = 60
@@ -50,7 +52,11 @@ def main():
     print(f"// R(z), degree {deg}, worst relative error {mp.nstr(worst, 3)} (exact arithmetic, f64 coefficients)")
     print("const ATAN_R: [f64; %d] = [%s];" % (len(c64), ", ".join(repr(x) for x in c64)))
     centre = float(mp.tan(mp.pi / 8))
-    for name, v in [("ATAN_C1 (atan of the rounded centre tan(pi/8))", mp.atan(mp.mpf(centre))), ("PI_4", mp.pi / 4), ("PI_2", mp.pi / 2)]:
+    # the f32 lanes reduce about the centre rounded to f32: their base angle is atan of that
+    centre32 = float(struct.unpack("f", struct.pack("f", centre))[0])
+    for name, v in [("ATAN_C1 (atan of the rounded centre tan(pi/8))", mp.atan(mp.mpf(centre))),
+                    ("ATAN_C1_F32 (atan of the centre rounded to f32)", mp.atan(mp.mpf(centre32))),
+                    ("PI_4", mp.pi / 4), ("PI_2", mp.pi / 2)]:
         hi = float(v)
         lo = float(v - mp.mpf(hi))
         print(f"// {name}: hi {hi!r}, lo {lo!r}")

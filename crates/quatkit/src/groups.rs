@@ -215,7 +215,7 @@ fn octahedral(k: usize) -> [f64; 4] {
     let c = core::f64::consts::FRAC_1_SQRT_2;
     let mut q = [0.0; 4];
     q[a] = c;
-    q[b] = if k % 2 == 0 { c } else { -c };
+    q[b] = if k.is_multiple_of(2) { c } else { -c };
     q
 }
 

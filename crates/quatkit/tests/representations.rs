@@ -187,7 +187,10 @@ fn batch_euler_is_the_scalar_method() {
         let mut out = vec![[0.0; 4]; 40];
         batch::from_euler(seq, &angles, &mut out[..]).unwrap();
         for (i, q) in out.iter().enumerate() {
-            assert_eq!(*q, Rotation::from_euler_seq(seq, &angles[3 * i..3 * i + 3]).unwrap().to_array(), "{name} element {i}");
+            // the lane kernel's sines and cosines are within 1.5 ulp of libm's (tests/simd.rs
+            // compares the levels); at the scalar level the results are the same bits
+            let want = Rotation::from_euler_seq(seq, &angles[3 * i..3 * i + 3]).unwrap().to_array();
+            assert!((0..4).all(|k| (q[k] - want[k]).abs() <= 3.0 * f64::EPSILON), "{name} element {i}: {q:?} vs {want:?}");
         }
         let mut bad = angles.clone();
         bad[3 * 7 + 1] = f64::NAN;

@@ -1007,3 +1007,150 @@ fn matrix_to_quaternion_vectors_within_5e16_rad_at_every_level() {
         worst32.check(8.0 * f32::EPSILON as f64);
     }
 }
+
+// ---------------------------------------------------------------- Euler angles
+
+const EULER_SEQS: [&str; 12] = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"];
+
+fn euler_sequences() -> Vec<quatkit::convert::euler::EulerSequence> {
+    EULER_SEQS.iter().flat_map(|s| [s.to_string(), s.to_uppercase()]).map(|s| s.parse().unwrap()).collect()
+}
+
+/// Flat angle triples: outer angles in `(−π, π)`, the middle one anywhere in `(−π, π)`, and
+/// every 7th element with an angle the vectorised `sin_cos` does not reduce (scalar lanes).
+fn euler_angles<T: Real>(n: usize, seed: u64) -> Vec<T> {
+    let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
+    let far = if T::epsilon() < T::lit(1e-10) { 3e6 } else { 1e4 };
+    (0..n)
+        .flat_map(|i| {
+            let mut a: [f64; 3] = core::array::from_fn(|_| rng.random_range(-3.1..3.1));
+            if i % 7 == 3 {
+                a[i % 3] = far;
+            }
+            a.map(T::lit)
+        })
+        .collect()
+}
+
+fn euler_case<T: Real>() {
+    let (mut worst_from, mut worst_to) = (0.0f64, 0.0f64);
+    for seq in euler_sequences() {
+        for n in [0usize, 9, 17, 33, 65, 20_000] {
+            let angles = euler_angles::<T>(n, 31);
+            let (reference, others) = at_each_level(|| every_output!(n, |o| batch::from_euler(seq, &angles, o)).unwrap());
+            for (l, got) in others {
+                // a product of three rotations whose sines and cosines each differ by up to
+                // 1.5 + 1 ulp from libm's (measured: 1.5 ulp f64, 2 ulp f32)
+                check_quats::<T>(&format!("from_euler {seq} {l:?} n={n}"), &got, &reference, 3.0, true);
+                worst_from = got.iter().zip(&reference).map(|(g, w)| ulps(*g, *w, T::one())).fold(worst_from, f64::max);
+            }
+            let q = random_quats::<T>(n, 32);
+            let (reference, others) = at_each_level(|| {
+                let mut out = vec![[T::zero(); 3]; n];
+                let locks = batch::to_euler(seq, &q, &mut out[..]).unwrap();
+                (out, locks)
+            });
+            for (l, (got, locks)) in others {
+                assert_eq!(locks, reference.1, "{seq} {l:?}");
+                for (i, (g, w)) in got.iter().zip(&reference.0).enumerate() {
+                    // radians, in ulps of 1: sums of two atan2 of up to π each (2 ulp of π
+                    // for the lanes, 1 for libm), then wrapped (measured: 8, f64 and f32)
+                    let d = ulps(*g, *w, T::one());
+                    worst_to = worst_to.max(d);
+                    assert!(d <= 10.0, "to_euler {seq} {l:?} n={n} element {i}: {g:?} vs {w:?} ({d} ulp of 1)");
+                }
+            }
+        }
+        // exact locks among ordinary elements: decided, set and counted by the scalar method
+        let mut q = random_quats::<T>(40, 33);
+        let axes = seq.axes().to_vec();
+        let proper = axes[0] == axes[2];
+        for k in (0..40).step_by(5) {
+            q[k] = if proper {
+                Rotation::<T>::from_euler_seq(seq, &[T::lit(0.5), T::zero(), T::lit(0.25)]).unwrap().to_array()
+            } else {
+                let mut l = [T::lit(0.5).sqrt(), T::zero(), T::zero(), T::zero()];
+                l[usize::from(axes[1]) + 1] = T::lit(0.5).sqrt();
+                l
+            };
+        }
+        let (reference, others) = at_each_level(|| {
+            let mut out = vec![[T::zero(); 3]; 40];
+            let locks = batch::to_euler(seq, &q, &mut out[..]).unwrap();
+            (out, locks)
+        });
+        assert_eq!(reference.1, 8, "{seq}: the scalar method sees the 8 locks");
+        for (l, (got, locks)) in others {
+            assert_eq!(locks, 8, "{seq} {l:?}");
+            for k in (0..40).step_by(5) {
+                assert_eq!(got[k], reference.0[k], "{seq} {l:?} lock element {k}");
+                assert_eq!(got[k][2], T::zero());
+            }
+        }
+    }
+    // non-finite angles: the error and index of the scalar path at every level
+    let mut angles = euler_angles::<T>(50, 34);
+    angles[3 * 29 + 1] = T::nan();
+    let seq = "ZYX".parse().unwrap();
+    let (r, others) = at_each_level(|| every_output!(50, |o| batch::from_euler(seq, &angles, o)));
+    assert_eq!(r.as_ref().unwrap_err().index(), Some(29));
+    for (l, got) in others {
+        assert_eq!(got.unwrap_err(), *r.as_ref().unwrap_err(), "{l:?}");
+    }
+    println!("Euler lanes vs scalar, {}: from_euler {worst_from} ulp, to_euler {worst_to} ulp of 1 rad", core::any::type_name::<T>());
+}
+
+#[test]
+fn euler_angles_agree_with_the_scalar_methods() {
+    euler_case::<f64>();
+    euler_case::<f32>();
+}
+
+/// tests/euler.rs's sweep towards gimbal lock, through the batch kernels at every level.
+#[test]
+fn euler_round_trip_within_1e15_rad_at_every_level() {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(35);
+    let mut worst: Vec<(Level, Worst)> = Vec::new();
+    for seq in euler_sequences() {
+        let axes = seq.axes().to_vec();
+        let locks: &[f64] = if axes[0] == axes[2] { &[0.0, PI] } else { &[-FRAC_PI_2, FRAC_PI_2] };
+        let mut angles = Vec::new();
+        for k in 0..=16 {
+            let delta = if k == 0 { 0.3 } else { 10f64.powi(-k) };
+            for &lock in locks {
+                let mid = if lock > 0.0 { lock - delta } else { lock + delta };
+                for _ in 0..20 {
+                    angles.extend([rng.random_range(-PI..PI), mid, rng.random_range(-PI..PI)]);
+                }
+            }
+        }
+        let n = angles.len() / 3;
+        for (l, err) in all_levels(|| {
+            let mut q = vec![[0.0; 4]; n];
+            batch::from_euler(seq, &angles, &mut q[..]).unwrap();
+            let mut e = vec![[0.0; 3]; n];
+            batch::to_euler(seq, &q, &mut e[..]).unwrap();
+            let mut back = vec![[0.0; 4]; n];
+            batch::from_euler(seq, e.as_flattened(), &mut back[..]).unwrap();
+            (0..n).map(|i| rot(Quaternion::from_array(q[i])).angle_to(rot(Quaternion::from_array(back[i])))).collect::<Vec<f64>>()
+        }) {
+            let k = match worst.iter().position(|(w, _)| *w == l) {
+                Some(k) => k,
+                None => {
+                    worst.push((l, Worst::new("Euler round trip to the lock, batch", "rad")));
+                    worst.len() - 1
+                }
+            };
+            for (i, e) in err.iter().enumerate() {
+                worst[k].1.see(*e, || format!("{seq} {l:?} element {i} {:?}", &angles[3 * i..3 * i + 3]));
+            }
+        }
+    }
+    for (_, w) in &worst {
+        println!("{:?} {:.3e} at {}", w.name, w.value, w.at);
+    }
+    for (_, w) in worst {
+        w.check(1e-15);
+    }
+}

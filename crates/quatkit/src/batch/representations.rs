@@ -1,15 +1,16 @@
-//! Batch forms of the representations of issue-4: Euler angles, modified Rodrigues
+//! Batch forms of the representations: Euler angles, modified Rodrigues
 //! parameters, Gibbs vectors, shortest arcs, and the mean of groups of rotations.
 //! Conventions and errors as in the [parent module](super).
 
 use super::kernel::{map1, try_map1, try_map2, try_map_index};
-use crate::convert::euler::EulerSequence;
+use crate::convert::euler::{EulerSequence, SolvedAxes};
+use crate::simd::euler::{FromEuler, ToEuler};
 use super::output::Output;
 use crate::error::Error;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::Rotation;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::AtomicUsize;
 
 #[inline]
 fn rot<T: Real>(q: [T; 4]) -> Rotation<T> {
@@ -34,6 +35,11 @@ pub fn from_euler<T: Real>(seq: EulerSequence, angles: &[T], out: impl Output<[T
             return Err(err.at(e));
         }
     }
+    if n == 3 {
+        // the lane kernel (the scalar method where the CPU has no SIMD level)
+        let (rows, _) = angles.as_chunks::<3>();
+        return crate::simd::run::run1(FromEuler { seq }, ("angles", rows), out);
+    }
     out.write_each(|i| Rotation::from_checked_euler(seq, &angles[i * n..(i + 1) * n]).to_array())
 }
 
@@ -46,13 +52,8 @@ pub fn to_euler<T: Real>(seq: EulerSequence, q: &[[T; 4]], out: impl Output<[T; 
     // to_euler_seq fails only for a sequence without 3 axes: check that once, here.
     Rotation::<T>::identity().to_euler_seq(seq)?;
     let locks = AtomicUsize::new(0);
-    map1(("q", q), out, |q| {
-        let e = rot(q).to_checked_euler(seq);
-        if e.gimbal_lock {
-            locks.fetch_add(1, Ordering::Relaxed);
-        }
-        e.angles
-    })?;
+    // every lock goes through the kernel's scalar method, which counts it
+    crate::simd::run::run1(ToEuler { seq, axes: SolvedAxes::of(seq), locks: &locks }, ("q", q), out)?;
     Ok(locks.into_inner())
 }
 
@@ -105,7 +106,7 @@ pub fn from_two_vectors<T: Real>(a: &[[T; 3]], b: &[[T; 3]], out: impl Output<[T
 /// [`Error::LengthMismatch`] if the groups do not tile `q` (or `weights`); [`Error::AtIndex`]
 /// (the group index) around the errors of [`Rotation::mean`].
 pub fn mean<T: Real>(q: &[[T; 4]], weights: Option<&[T]>, out: impl Output<[T; 4]>) -> Result<(), Error> {
-    if out.is_empty() || q.len() % out.len() != 0 {
+    if out.is_empty() || !q.len().is_multiple_of(out.len()) {
         return Err(Error::LengthMismatch { what: "mean: rotations per group", expected: out.len().max(1), found: q.len() });
     }
     if let Some(w) = weights {

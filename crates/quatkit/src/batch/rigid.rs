@@ -265,7 +265,7 @@ pub fn blend<T: Real>(dq: &[[T; 8]], weights: Option<&[T]>, out: impl Output<[T;
 
 /// The size of the groups `n` elements make for `groups` outputs, with the weights' length checked.
 fn group_size<T>(what: &'static str, n: usize, weights: Option<&[T]>, groups: usize) -> Result<usize, Error> {
-    if groups == 0 || n % groups != 0 {
+    if groups == 0 || !n.is_multiple_of(groups) {
         return Err(Error::LengthMismatch { what, expected: groups.max(1), found: n });
     }
     if let Some(w) = weights {

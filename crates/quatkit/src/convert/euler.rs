@@ -31,6 +31,7 @@ use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::Rotation;
 use core::fmt;
+use core::ops::{Add, Mul, Neg, Sub};
 use core::str::FromStr;
 
 /// A parsed rotation sequence of 1 to 3 axes, intrinsic or extrinsic.
@@ -129,17 +130,19 @@ pub struct Euler<T> {
     pub gimbal_lock: bool,
 }
 
-/// The quaternion of a rotation by `angle` about coordinate axis `axis`.
-#[inline]
-fn axis_rotation<T: Real>(axis: u8, angle: T) -> Quaternion<T> {
-    let (s, c) = (angle * T::lit(0.5)).sin_cos();
-    let z = T::zero();
-    // one arm per axis, not `q[axis + 1] = s`: a store at a run-time index followed by the
-    // whole quaternion's load stalls store forwarding (~15 cycles per element, perf)
+/// The quaternion `[c, s e_axis]` of a rotation about coordinate axis `axis` whose half-angle
+/// has cosine `c` and sine `s`. Generic over the number type (`X` = `T`, or SIMD lanes of
+/// `T`), so that the scalar method and the lane kernel ([`crate::simd::euler`]) are one
+/// formula.
+///
+/// One arm per axis, not `q[axis + 1] = s`: a store at a run-time index followed by the
+/// whole quaternion's load stalls store forwarding (~15 cycles per element, perf).
+#[inline(always)]
+pub(crate) fn axis_quaternion<X: Copy>(axis: u8, c: X, s: X, zero: X) -> [X; 4] {
     match axis {
-        0 => Quaternion::new(c, s, z, z),
-        1 => Quaternion::new(c, z, s, z),
-        _ => Quaternion::new(c, z, z, s),
+        0 => [c, s, zero, zero],
+        1 => [c, zero, s, zero],
+        _ => [c, zero, zero, s],
     }
 }
 
@@ -147,29 +150,81 @@ fn axis_rotation<T: Real>(axis: u8, angle: T) -> Quaternion<T> {
 /// about coordinate axis `k` whose half-angle has cosine `c` and sine `s`. With `q = [w, v]`
 /// and `(i, j, k)` cyclic, `v × e_k = v_j e_i − v_i e_j` (and `e_k × v` its negative), so
 /// `q (c + s e_k) = [c w − s v_k, c v + s w e_k + s v × e_k]`: 8 multiplications instead of
-/// the 16 of a full product, whose other terms are exact zeros.
+/// the 16 of a full product, whose other terms are exact zeros. Generic as
+/// [`axis_quaternion`].
 ///
 /// One arm per axis (the sequence is the same for a whole batch, so the branch is predicted):
 /// components picked at run-time indices went through the stack and stalled store
 /// forwarding (perf: half of a batch's time outside `sincos`).
-#[inline]
-fn times_axis<T: Real>(q: Quaternion<T>, k: u8, c: T, s: T, on_right: bool) -> Quaternion<T> {
+#[inline(always)]
+pub(crate) fn times_axis<X>(q: [X; 4], k: u8, c: X, s: X, on_right: bool) -> [X; 4]
+where
+    X: Copy + Add<Output = X> + Sub<Output = X> + Mul<Output = X> + Neg<Output = X>,
+{
     // the coefficient of v × e_k (on the right) or of e_k × v = −v × e_k (on the left)
     let t = if on_right { s } else { -s };
-    let Quaternion { w, x, y, z } = q;
+    let [w, x, y, z] = q;
     match k {
-        0 => Quaternion::new(c * w - s * x, c * x + s * w, c * y + t * z, c * z - t * y),
-        1 => Quaternion::new(c * w - s * y, c * x - t * z, c * y + s * w, c * z + t * x),
-        _ => Quaternion::new(c * w - s * z, c * x + t * y, c * y - t * x, c * z + s * w),
+        0 => [c * w - s * x, c * x + s * w, c * y + t * z, c * z - t * y],
+        1 => [c * w - s * y, c * x - t * z, c * y + s * w, c * z + t * x],
+        _ => [c * w - s * z, c * x + t * y, c * y - t * x, c * z + s * w],
     }
+}
+
+/// A 3-axis sequence as the direct method solves it: the extrinsic sequence `(i, j, k)`
+/// (intrinsic `"ABC"` is extrinsic `"cba"`), `k` the remaining axis for a proper sequence,
+/// and the sign `ε` of the permutation `(i, j, k)`. The same for a whole batch.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SolvedAxes {
+    /// The first, middle and last axis (components `i + 1`, … of `[w, x, y, z]`).
+    pub i: usize,
+    pub j: usize,
+    pub k: usize,
+    /// `(i, j, i)` rather than `(i, j, k)`.
+    pub proper: bool,
+    /// `ε = ±1`.
+    pub eps: f64,
+    /// The angles come back reversed (intrinsic input).
+    pub intrinsic: bool,
+}
+
+impl SolvedAxes {
+    /// The axes of a 3-axis `seq`.
+    #[inline(always)]
+    pub(crate) fn of(seq: EulerSequence) -> SolvedAxes {
+        debug_assert_eq!(seq.len(), 3);
+        let [mut i, j, mut k] = seq.axes.map(usize::from);
+        if seq.intrinsic {
+            core::mem::swap(&mut i, &mut k);
+        }
+        let proper = i == k;
+        if proper {
+            k = 3 - i - j;
+        }
+        let eps = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
+        SolvedAxes { i, j, k, proper, eps, intrinsic: seq.intrinsic }
+    }
+}
+
+/// The low part of `π/2` in `T`: `(β − π/2_T) − lo` subtracts π/2 with no rounding of it
+/// landing in `β`.
+#[inline(always)]
+pub(crate) fn half_pi_lo<T: Real>() -> T {
+    T::lit(6.123233995736766e-17 - (T::FRAC_PI_2().as_f64() - core::f64::consts::FRAC_PI_2))
+}
+
+/// `2π` in `T` as `hi + lo`, for [`wrap`].
+#[inline(always)]
+pub(crate) fn tau_parts<T: Real>() -> (T, T) {
+    let hi = T::lit(core::f64::consts::TAU);
+    (hi, T::lit(core::f64::consts::TAU - hi.as_f64() + 2.4492935982947064e-16))
 }
 
 /// `x` wrapped into `(−π, π]`, for `x ∈ (−3π, 3π]`, subtracting 2π in two parts so that no
 /// rounding of 2π is added.
 #[inline]
 fn wrap<T: Real>(x: T) -> T {
-    let tau_hi = T::lit(core::f64::consts::TAU);
-    let tau_lo = T::lit(core::f64::consts::TAU - tau_hi.as_f64() + 2.4492935982947064e-16);
+    let (tau_hi, tau_lo) = tau_parts::<T>();
     if x > T::PI() {
         (x - tau_hi) - tau_lo
     } else if x <= -T::PI() {
@@ -223,13 +278,14 @@ impl<T: Real> Rotation<T> {
         let Some((&first, rest)) = seq.axes().split_first() else {
             return Rotation::identity();
         };
-        let mut q = axis_rotation(first, angles[0]);
+        let (s, c) = (angles[0] * T::lit(0.5)).sin_cos();
+        let mut q = axis_quaternion(first, c, s, T::zero());
         for (&axis, &a) in rest.iter().zip(&angles[1..]) {
             let (s, c) = (a * T::lit(0.5)).sin_cos();
             // intrinsic: each new rotation about a moved axis multiplies on the right
             q = times_axis(q, axis, c, s, seq.intrinsic);
         }
-        Rotation::from_product(q)
+        Rotation::from_product(Quaternion::from_array(q))
     }
 
     /// The Euler angles of the rotation for a 3-axis sequence, by the direct method of
@@ -262,18 +318,8 @@ impl<T: Real> Rotation<T> {
     /// stall was a third of the batch's time outside `atan2`/`hypot` (perf).
     #[inline(always)]
     pub(crate) fn to_checked_euler(self, seq: EulerSequence) -> Euler<T> {
-        debug_assert_eq!(seq.len(), 3);
-        // Work on the extrinsic sequence (i, j, k); intrinsic "ABC" is extrinsic "cba".
-        let [mut i, j, mut k] = seq.axes.map(usize::from);
-        if seq.intrinsic {
-            core::mem::swap(&mut i, &mut k);
-        }
-        let proper = i == k;
-        if proper {
-            k = 3 - i - j;
-        }
-        // sign of the permutation (i, j, k) of (0, 1, 2)
-        let eps = if (j + 3 - i) % 3 == 1 { T::one() } else { -T::one() };
+        let SolvedAxes { i, j, k, proper, eps, .. } = SolvedAxes::of(seq);
+        let eps = T::lit(eps);
         let q = self.quaternion().to_array();
         let (w, qi, qj, qk) = (q[0], q[i + 1], q[j + 1], q[k + 1]);
         let (a, b, c, d) = if proper {
@@ -302,8 +348,7 @@ impl<T: Real> Rotation<T> {
         };
         if !proper {
             // π/2 subtracted in two parts, so its rounding (6e-17) does not land in β
-            let half_pi_lo = T::lit(6.123233995736766e-17 - (T::FRAC_PI_2().as_f64() - core::f64::consts::FRAC_PI_2));
-            beta = (beta - T::FRAC_PI_2()) - half_pi_lo;
+            beta = (beta - T::FRAC_PI_2()) - half_pi_lo::<T>();
             third = third * eps;
         }
         first = wrap(first);

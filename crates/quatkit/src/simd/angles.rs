@@ -5,9 +5,9 @@
 //! exactly 0), and the other lanes take the scalar method.
 
 use super::math::{atan2, sin_cos, sinc_with, two_sum};
-use super::rotation::direct_norm_ok;
+use super::rotation::{direct_norm_ok, from_product};
 use super::run::{Kernel1, Kernel2};
-use super::lanes::{max_abs, minus, plus, scale, sum_squares, xor_signs};
+use super::lanes::{max_abs, minus, plus, sum_squares, xor_signs};
 use super::{M, V};
 use crate::error::Error;
 use crate::quaternion::Quaternion;
@@ -149,15 +149,8 @@ impl<T: Real> Kernel1<T> for FromRotvec {
         let half = theta * theta.lit(0.5);
         let (s, c, ok_trig) = sin_cos(half);
         let k = sinc_with(half, s) * half.lit(0.5);
-        let q = [c, phi[0] * k, phi[1] * k, phi[2] * k];
-        // Rotation::from_product: q (3 − ‖q‖²)/2 unless already within 2ε; lanes further off
-        // than √ε/8 (none, for sines and cosines) would need its exact normalisation
-        let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-        let one = n2.lit(1.0);
-        let off = (n2 - one).abs();
-        let f = off.le(V::splat(n2.simd(), T::lit(2.0) * T::epsilon())).select(one, (n2.lit(3.0) - n2) * n2.lit(0.5));
-        let near = off.le(V::splat(n2.simd(), T::epsilon().sqrt() * T::lit(0.125)));
-        (scale(q, f), ok_norm & ok_trig & near)
+        let (q, near) = from_product([c, phi[0] * k, phi[1] * k, phi[2] * k]);
+        (q, ok_norm & ok_trig & near)
     }
     #[inline(always)]
     fn scalar(&self, v: [T; 3]) -> Result<[T; 4], Error> {

@@ -4,7 +4,7 @@
 //! the lanes whose norms are not summed directly go to the scalar method.
 
 use super::math::{atan2, sin_cos, sinc_with};
-use super::rotation::direct_norm_ok;
+use super::rotation::{direct_norm_ok, from_product};
 use super::run::Kernel3;
 use super::lanes::{max_abs, minus, plus, scale, sum_squares, xor_signs};
 use super::{M, V};
@@ -49,13 +49,7 @@ impl<T: Real> Kernel3<T> for Slerp {
         let sinc_a = sinc_with(omega, sa);
         let w0 = big.select(sg / sa, g * sinc_with(g * omega, sg) / sinc_a);
         let w1 = big.select(sh / sa, h * sinc_with(h * omega, sh) / sinc_a);
-        let q = plus(scale(q0, w0), scale(q1, w1));
-        // Rotation::from_product
-        let n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
-        let off = (n2 - one).abs();
-        let f = off.le(V::splat(h.simd(), T::lit(2.0) * T::epsilon())).select(one, (h.lit(3.0) - n2) * h.lit(0.5));
-        let near = off.le(V::splat(h.simd(), T::epsilon().sqrt() * T::lit(0.125)));
-        let q = scale(q, f);
+        let (q, near) = from_product(plus(scale(q0, w0), scale(q1, w1)));
         // the exact ends
         let at0 = h.eq(zero) | omega.eq(zero);
         let at1 = h.eq(one);

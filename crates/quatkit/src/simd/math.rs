@@ -22,7 +22,8 @@
 //! where `atan u = u + u³R(u²)` with `R` the degree-7 Chebyshev interpolant of
 //! `(atan √z − √z)/z^{3/2}` (degree 3 for `f32`; coefficients and the two-part constants
 //! from `tools/simd_polynomials.py`, mpmath at 60 digits), then maps back to the octant and
-//! the quadrant of `(x, y)`.
+//! the quadrant of `(x, y)` with one rounding: the two constants' high parts are added
+//! exactly (TwoSum), everything small to the error term.
 
 use super::{M, V};
 use crate::real::Real;
@@ -130,6 +131,8 @@ const ATAN_F32: [f64; 4] = [-0.3333333317040312, 0.19999868088871048, -0.1426895
 /// `f64` nearest π/8).
 const TAN_PI_8: f64 = 0.41421356237309503;
 const ATAN_C1: [f64; 2] = [core::f64::consts::FRAC_PI_8, 3.060132146563891e-18];
+/// `atan` of `tan(π/8)` rounded to `f32` (the centre the `f32` lanes reduce about), two parts.
+const ATAN_C1_F32: [f64; 2] = [0.39269908647784485, -5.245958798110844e-18];
 const PI_4: [f64; 2] = [core::f64::consts::FRAC_PI_4, 3.061616997868383e-17];
 const PI_2: [f64; 2] = [core::f64::consts::FRAC_PI_2, 6.123233995736766e-17];
 const PI: [f64; 2] = [core::f64::consts::PI, 1.2246467991473532e-16];
@@ -137,19 +140,21 @@ const PI: [f64; 2] = [core::f64::consts::PI, 1.2246467991473532e-16];
 const TAN_PI_16: f64 = 0.198912367379658;
 const TAN_3PI_16: f64 = 0.6681786379192989;
 
-/// `hi + (lo + p)` in `T`'s lanes, for a two-part constant.
+/// A two-part constant `hi + lo` (given in `f64`) as two splats of `T`: `hi` rounded to `T`
+/// and the rest, so that `hi + lo` is the constant to about `T`'s precision squared.
 #[inline(always)]
-fn plus<S: Simd, T: Real>(c: [f64; 2], p: V<S, T>) -> V<S, T> {
-    p.lit(c[0]) + (p + p.lit(c[1]))
-}
-
-/// `hi + lo − p` in `T`'s lanes.
-#[inline(always)]
-fn minus<S: Simd, T: Real>(c: [f64; 2], p: V<S, T>) -> V<S, T> {
-    (p.lit(c[0]) - p) + p.lit(c[1])
+fn parts<S: Simd, T: Real>(c: [f64; 2], like: V<S, T>) -> (V<S, T>, V<S, T>) {
+    let hi = T::lit(c[0]);
+    (V::splat(like.simd(), hi), V::splat(like.simd(), T::lit((c[0] - hi.as_f64()) + c[1])))
 }
 
 /// `atan2(y, x)` in `[−π, π]`, lane by lane, for finite `y, x` (`atan2(±0, 0) = ±0`).
+///
+/// The result is `K + σ p`, `p` the reduced arctangent, `σ = ±1` and `K` one of `0`, `π/2`,
+/// `π` (the quadrant's and the steep half's turn) plus or minus the octant's base angle. The
+/// high parts of the two constants are added exactly (TwoSum), the low parts and `σ p` to the
+/// error term, and the result is rounded once: within about 0.7 ulp (the polynomial's and the
+/// reduction's errors are in `p`, at most a fifth of the result's size).
 #[inline(always)]
 pub fn atan2<S: Simd, T: Real>(y: V<S, T>, x: V<S, T>) -> V<S, T> {
     let (ax, ay) = (x.abs(), y.abs());
@@ -163,12 +168,18 @@ pub fn atan2<S: Simd, T: Real>(y: V<S, T>, x: V<S, T>) -> V<S, T> {
     let z = u * u;
     let r = if is_f64::<T>() { horner(z, &ATAN_F64) } else { horner(z, &ATAN_F32) };
     let p = (u * z).mul_add(r, u);
-    let base_mid = plus(ATAN_C1, p);
-    let base_high = plus(PI_4, p);
-    let octant = high.select(base_high, mid.select(base_mid, p));
-    let first = ay.gt(ax).select(minus(PI_2, octant), octant);
-    let half = x.lt(zero).select(minus(PI, first), first);
-    half.copysign(y)
+    // the octant's base angle atan c and the turn: π/2 where |y| > |x|, else π where x < 0
+    let ((pi4_hi, pi4_lo), (c1_hi, c1_lo)) = (parts(PI_4, x), parts(if is_f64::<T>() { ATAN_C1 } else { ATAN_C1_F32 }, x));
+    let (base_hi, base_lo) = (high.select(pi4_hi, mid.select(c1_hi, zero)), high.select(pi4_lo, mid.select(c1_lo, zero)));
+    let steep = ay.gt(ax);
+    let left = x.lt(zero);
+    let ((pi2_hi, pi2_lo), (pi_hi, pi_lo)) = (parts(PI_2, x), parts(PI, x));
+    let (turn_hi, turn_lo) = (steep.select(pi2_hi, left.select(pi_hi, zero)), steep.select(pi2_lo, left.select(pi_lo, zero)));
+    // σ = −1 where exactly one of steep (π/2 − ·) and left (π − ·) reflects the angle
+    let sign = ((steep & !left) | (left & !steep)).select(x.lit(-0.0), zero);
+    let (k_hi, e) = two_sum(turn_hi, base_hi.xor_sign(sign));
+    let h = k_hi + ((e + (turn_lo + base_lo.xor_sign(sign))) + p.xor_sign(sign));
+    h.copysign(y)
 }
 
 /// `sin(x)/x` with `sinc(0) = 1`, as [`Real::sinc`]: the Taylor polynomial

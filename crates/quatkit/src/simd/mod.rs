@@ -33,6 +33,7 @@ mod lanes;
 mod layout;
 mod transpose;
 pub(crate) mod angles;
+pub(crate) mod euler;
 pub(crate) mod interp;
 pub(crate) mod math;
 pub(crate) mod matrix;

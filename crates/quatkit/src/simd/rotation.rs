@@ -55,6 +55,20 @@ pub(crate) fn renormalize_product<S: Simd, T: Real>(q: Q<S, T>) -> Q<S, T> {
     scale(q, f)
 }
 
+/// `Rotation::from_product` lane by lane: `(q (3 − ‖q‖²)/2, near)`, or `q` as it is where
+/// `|‖q‖² − 1| ≤ 2ε` (a select), with `‖q‖²` summed as [`dot`]; `near` is false for the lanes
+/// further off than `√ε/8`, which need the scalar method's exact normalisation (none, for
+/// products of sines and cosines).
+#[inline(always)]
+pub(crate) fn from_product<S: Simd, T: Real>(q: Q<S, T>) -> (Q<S, T>, M<S, T>) {
+    let n2 = dot(q);
+    let one = n2.lit(1.0);
+    let off = (n2 - one).abs();
+    let f = off.le(V::splat(n2.simd(), T::lit(2.0) * T::epsilon())).select(one, (n2.lit(3.0) - n2) * n2.lit(0.5));
+    let near = off.le(V::splat(n2.simd(), T::epsilon().sqrt() * T::lit(0.125)));
+    (scale(q, f), near)
+}
+
 /// Every lane valid.
 #[inline(always)]
 fn all<S: Simd, T: Real>(s: S) -> M<S, T> {
