@@ -1,9 +1,10 @@
 //! The Slerp lane kernel: [`Rotation::slerp`]'s sin-weights form with its cases as masks —
-//! `h = 0`, `h = 1` and `Ω = 0` select an end exactly, `Ω ≤ 0.01` takes the sinc-quotient
-//! weights, and the far parameters (`h < −4` or `h > 5`, the scalar method's own far form) and
-//! the lanes whose norms are not summed directly go to the scalar method.
+//! `h = 0`, `h = 1` and `Ω = 0` select an end exactly, the weights are `sin(gΩ)/sin Ω` and
+//! `sin(hΩ)/sin Ω` at every `Ω` (see the kernel), and the far parameters (`h < −4` or
+//! `h > 5`, the scalar method's own far form) and the lanes whose norms are not summed
+//! directly go to the scalar method.
 
-use super::math::{atan2, sin_cos, sinc_with};
+use super::math::{atan2, sin_cos};
 use super::rotation::{direct_norm_ok, from_product};
 use super::run::Kernel3;
 use super::lanes::{max_abs, minus, plus, scale, sum_squares, xor_signs};
@@ -45,10 +46,11 @@ impl<T: Real> Kernel3<T> for Slerp {
         let (sa, _, ok_a) = sin_cos(omega);
         let (sg, _, ok_g) = sin_cos(g * omega);
         let (sh, _, ok_h) = sin_cos(h * omega);
-        let big = omega.gt(h.lit(0.01));
-        let sinc_a = sinc_with(omega, sa);
-        let w0 = big.select(sg / sa, g * sinc_with(g * omega, sg) / sinc_a);
-        let w1 = big.select(sh / sa, h * sinc_with(h * omega, sh) / sinc_a);
+        // sin(gΩ)/sin Ω for every Ω: the scalar method's sinc quotient below Ω = 0.01 is the
+        // same number, and the vector sines keep their relative accuracy at small arguments
+        // (no reduction there); Ω is at least ~2⁻⁴⁵⁰ in the lanes [`direct_norm_ok`] lets through.
+        // Two divisions instead of seven (perf: the divider was the kernel's bottleneck).
+        let (w0, w1) = (sg / sa, sh / sa);
         let (q, near) = from_product(plus(scale(q0, w0), scale(q1, w1)));
         // the exact ends
         let at0 = h.eq(zero) | omega.eq(zero);
