@@ -41,6 +41,15 @@ pub trait Real:
     /// Draws one sample of the standard normal distribution N(0, 1).
     fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> Self;
 
+    /// `xs` as `f64` records when `Self` is `f64` (the same slice), `None` for `f32`: for
+    /// kernels that work in `f64` whatever the input precision and have an `f64`-only fast
+    /// path (the mean's sums).
+    fn as_f64_records<const N: usize>(xs: &[[Self; N]]) -> Option<&[[f64; N]]>;
+
+    /// `xs` as `f64` values when `Self` is `f64`, `None` for `f32` (see
+    /// [`as_f64_records`](Self::as_f64_records)).
+    fn as_f64_values(xs: &[Self]) -> Option<&[f64]>;
+
     /// `sin(x)/x`, with `sinc(0) = 1`, accurate to a few ulp for every `x`: below
     /// `(5040 ε)^(1/6)` it uses the Taylor polynomial `1 − x²/6 + x⁴/120` (the next
     /// term is below ε there), elsewhere the direct quotient.
@@ -96,6 +105,16 @@ impl Real for f64 {
     fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> f64 {
         StandardNormal.sample(rng)
     }
+
+    #[inline]
+    fn as_f64_records<const N: usize>(xs: &[[f64; N]]) -> Option<&[[f64; N]]> {
+        Some(xs)
+    }
+
+    #[inline]
+    fn as_f64_values(xs: &[f64]) -> Option<&[f64]> {
+        Some(xs)
+    }
 }
 
 impl Real for f32 {
@@ -120,6 +139,16 @@ impl Real for f32 {
     #[inline]
     fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> f32 {
         StandardNormal.sample(rng)
+    }
+
+    #[inline]
+    fn as_f64_records<const N: usize>(_: &[[f32; N]]) -> Option<&[[f64; N]]> {
+        None
+    }
+
+    #[inline]
+    fn as_f64_values(_: &[f32]) -> Option<&[f64]> {
+        None
     }
 }
 

@@ -1154,3 +1154,39 @@ fn euler_round_trip_within_1e15_rad_at_every_level() {
         w.check(1e-15);
     }
 }
+
+// ---------------------------------------------------------------- the mean's sums
+
+/// The compensated sums of `M = Σ w q qᵀ` summed in lanes and chunks (`add_quaternions`) are
+/// those of the row loop (`add`), at every level: the split does not show in `M`.
+#[test]
+fn mean_sums_in_lanes_are_the_row_sums() {
+    use quatkit::estimate::mean::MeanAccumulator;
+    for n in [64usize, 100, 16_389, 70_001] {
+        let q = random_quats::<f64>(n, 41);
+        let w: Vec<f64> = (0..n).map(|i| 0.5 + (i % 5) as f64 * 1e3).collect();
+        for weights in [None, Some(&w[..])] {
+            // the same quaternions, bit for bit (not renormalised)
+            let rs: Vec<Rotation<f64>> = q.iter().map(|&x| Rotation::from_quaternion_unchecked(Quaternion::from_array(x))).collect();
+            let mut rows = MeanAccumulator::new();
+            rows.add(&rs, weights).unwrap();
+            for (l, m) in all_levels(|| {
+                let mut a = MeanAccumulator::new();
+                a.add_quaternions(&q, weights).unwrap();
+                (a.matrix(), a.count())
+            }) {
+                assert_eq!(m, (rows.matrix(), rows.count()), "{l:?} n={n} weighted {}", weights.is_some());
+            }
+            let mut mean = [[0.0; 4]];
+            batch::mean(&q, weights, &mut mean[..]).unwrap();
+            assert_eq!(mean[0], Rotation::mean(&rs, weights).unwrap().to_array(), "n={n}");
+        }
+    }
+    // a non-finite quaternion: the row loop's error, naming the element, at every level
+    let mut q = random_quats::<f64>(300, 42);
+    q[217][2] = f64::NAN;
+    for (l, r) in all_levels(|| MeanAccumulator::new().add_quaternions(&q, None)) {
+        let e = r.unwrap_err().to_string();
+        assert!(e.contains("217"), "{l:?}: {e}");
+    }
+}

@@ -4,6 +4,7 @@
 
 use super::kernel::{map1, try_map1, try_map2, try_map_index};
 use crate::convert::euler::{EulerSequence, SolvedAxes};
+use crate::estimate::mean::MeanAccumulator;
 use crate::simd::euler::{FromEuler, ToEuler};
 use super::output::Output;
 use crate::error::Error;
@@ -116,7 +117,8 @@ pub fn mean<T: Real>(q: &[[T; 4]], weights: Option<&[T]>, out: impl Output<[T; 4
     }
     let m = q.len() / out.len();
     try_map_index(out, |g| {
-        let rs: Vec<Rotation<T>> = q[g * m..(g + 1) * m].iter().map(|&q| rot(q)).collect();
-        Ok(Rotation::mean(&rs, weights.map(|w| &w[g * m..(g + 1) * m]))?.to_array())
+        let mut acc = MeanAccumulator::new();
+        acc.add_quaternions(&q[g * m..(g + 1) * m], weights.map(|w| &w[g * m..(g + 1) * m]))?;
+        Ok(acc.rotation::<T>()?.to_array())
     })
 }

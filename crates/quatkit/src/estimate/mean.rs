@@ -20,6 +20,15 @@ use crate::Rotation;
 /// The distinct entries `(a, b)`, `a ≤ b`, of the symmetric `M`, row by row.
 const PAIRS: [(usize, usize); 10] = [(0, 0), (0, 1), (0, 2), (0, 3), (1, 1), (1, 2), (1, 3), (2, 2), (2, 3), (3, 3)];
 
+/// Batches from this many quaternions are summed in SIMD lanes ([`crate::simd::mean`]).
+const LANES_FROM: usize = 64;
+
+/// The chunks of a lane-summed batch: each is summed on its own and the sums merged in order.
+const CHUNK: usize = 1 << 14;
+
+/// From this many quaternions the chunks are summed on rayon's threads.
+const PARALLEL_FROM: usize = 1 << 16;
+
 /// The scale of an accumulator that holds no positive weight yet (its sums are all zero).
 const NO_WEIGHT: i32 = i32::MIN;
 
@@ -125,8 +134,85 @@ impl MeanAccumulator {
     ///
     /// # Errors
     /// As [`add`](Self::add).
+    ///
+    /// float64 batches of finite quaternions are summed in SIMD lanes and, from
+    /// [`PARALLEL_FROM`] elements, in chunks of [`CHUNK`] on rayon's threads (a split into
+    /// fixed chunks: the same sums on any number of threads).
     pub fn add_quaternions<T: Real>(&mut self, q: &[[T; 4]], weights: Option<&[T]>) -> Result<(), Error> {
+        if let Some(q64) = T::as_f64_records(q) {
+            let w64 = weights.map(T::as_f64_values);
+            if w64 != Some(None) && q.len() >= LANES_FROM && crate::batch::all_finite(q64.as_flattened()) {
+                return self.add_finite_f64(q64, w64.flatten());
+            }
+        }
         self.add_rows(q.iter().copied(), q.len(), weights)
+    }
+
+    /// [`add_quaternions`](Self::add_quaternions) for finite float64 quaternions: lanes and
+    /// chunks (or the row loop, for weights whose scale is not a normal power of two).
+    fn add_finite_f64(&mut self, q: &[[f64; 4]], weights: Option<&[f64]>) -> Result<(), Error> {
+        let e = super::weight_exponent(WHAT, "mean: weights", weights, q.len())?;
+        let mut acc = *self;
+        if let Some(e) = e {
+            acc.raise_scale(e);
+        }
+        let factor = if acc.scale == NO_WEIGHT { None } else { power_of_two(-acc.scale) };
+        let Some(factor) = factor else {
+            return self.add_rows(q.iter().copied(), q.len(), weights);
+        };
+        let part = |(k, chunk): (usize, &[[f64; 4]])| {
+            let w = weights.map(|w| &w[k * CHUNK..k * CHUNK + chunk.len()]);
+            MeanAccumulator { hi: [0.0; 10], lo: [0.0; 10], scale: acc.scale, count: 0 }.with_sums(chunk, w, factor)
+        };
+        let parts: Vec<MeanAccumulator> = if q.len() >= PARALLEL_FROM {
+            use rayon::prelude::*;
+            q.par_chunks(CHUNK).enumerate().map(part).collect()
+        } else {
+            q.chunks(CHUNK).enumerate().map(part).collect()
+        };
+        for p in &parts {
+            acc.merge(p);
+        }
+        *self = acc;
+        Ok(())
+    }
+
+    /// `self` (scale set, no sums yet) with the sums of `q`, weights `w · factor`: whole
+    /// groups of lanes by [`crate::simd::mean`], each lane's sums merged in, the rest element
+    /// by element.
+    fn with_sums(mut self, q: &[[f64; 4]], w: Option<&[f64]>, factor: f64) -> Self {
+        let done = match crate::simd::Isa::current() {
+            Some(isa) => {
+                let lanes = isa.dispatch(crate::simd::mean::Accumulate { q, w, factor, pairs: &PAIRS });
+                for j in 0..lanes.lanes {
+                    let lane = MeanAccumulator {
+                        hi: core::array::from_fn(|k| lanes.hi[k][j]),
+                        lo: core::array::from_fn(|k| lanes.lo[k][j]),
+                        scale: self.scale,
+                        count: 0,
+                    };
+                    self.merge(&lane);
+                }
+                lanes.done
+            }
+            None => 0,
+        };
+        for (i, &row) in q.iter().enumerate().skip(done) {
+            self.add_term(row, w.map_or(factor, |w| w[i] * factor));
+        }
+        self.count = q.len() as u64;
+        self
+    }
+
+    /// Adds `w q qᵀ` (the weight already divided by `2^scale`) to the ten sums.
+    #[inline(always)]
+    fn add_term(&mut self, q: [f64; 4], w: f64) {
+        let wq = q.map(|c| w * c);
+        for (k, &(a, b)) in PAIRS.iter().enumerate() {
+            let (sum, err) = two_sum(self.hi[k], wq[a] * q[b]);
+            self.hi[k] = sum;
+            self.lo[k] += err;
+        }
     }
 
     fn add_rows<T: Real>(&mut self, rows: impl Iterator<Item = [T; 4]>, n: usize, weights: Option<&[T]>) -> Result<(), Error> {
@@ -146,13 +232,7 @@ impl MeanAccumulator {
                 None => scale_by(1.0, -s, factor),
                 Some(w) => scale_by(w[i].as_f64(), -s, factor),
             };
-            let q = q.map(<T as Real>::as_f64);
-            let wq = q.map(|c| w * c);
-            for (k, &(a, b)) in PAIRS.iter().enumerate() {
-                let (sum, err) = two_sum(acc.hi[k], wq[a] * q[b]);
-                acc.hi[k] = sum;
-                acc.lo[k] += err;
-            }
+            acc.add_term(q.map(<T as Real>::as_f64), w);
         }
         acc.count = acc.count.saturating_add(n as u64);
         *self = acc;

@@ -36,6 +36,7 @@ pub(crate) mod angles;
 pub(crate) mod euler;
 pub(crate) mod interp;
 pub(crate) mod math;
+pub(crate) mod mean;
 pub(crate) mod matrix;
 pub(crate) mod rigid;
 pub(crate) mod rotation;
