@@ -135,9 +135,9 @@ impl MeanAccumulator {
     /// # Errors
     /// As [`add`](Self::add).
     ///
-    /// float64 batches of finite quaternions are summed in SIMD lanes and, from
-    /// [`PARALLEL_FROM`] elements, in chunks of [`CHUNK`] on rayon's threads (a split into
-    /// fixed chunks: the same sums on any number of threads).
+    /// float64 batches of finite quaternions are summed in SIMD lanes and, from 65,536
+    /// elements, in chunks of 16,384 on rayon's threads (a split into fixed chunks: the same
+    /// sums on any number of threads).
     pub fn add_quaternions<T: Real>(&mut self, q: &[[T; 4]], weights: Option<&[T]>) -> Result<(), Error> {
         if let Some(q64) = T::as_f64_records(q) {
             let w64 = weights.map(T::as_f64_values);
