@@ -1158,16 +1158,16 @@ fn euler_round_trip_within_1e15_rad_at_every_level() {
 // ---------------------------------------------------------------- the mean's sums
 
 /// The compensated sums of `M = Σ w q qᵀ` summed in lanes and chunks (`add_quaternions`) are
-/// those of the row loop (`add`), at every level: the split does not show in `M`.
-#[test]
-fn mean_sums_in_lanes_are_the_row_sums() {
+/// those of the row loop (`add`), at every level: the split does not show in `M`. float32
+/// batches are summed in float64 by both.
+fn mean_sums_case<T: Real>() {
     use quatkit::estimate::mean::MeanAccumulator;
     for n in [64usize, 100, 16_389, 70_001] {
-        let q = random_quats::<f64>(n, 41);
-        let w: Vec<f64> = (0..n).map(|i| 0.5 + (i % 5) as f64 * 1e3).collect();
+        let q = random_quats::<T>(n, 41);
+        let w: Vec<T> = (0..n).map(|i| T::lit(0.5 + (i % 5) as f64 * 1e3)).collect();
         for weights in [None, Some(&w[..])] {
             // the same quaternions, bit for bit (not renormalised)
-            let rs: Vec<Rotation<f64>> = q.iter().map(|&x| Rotation::from_quaternion_unchecked(Quaternion::from_array(x))).collect();
+            let rs: Vec<Rotation<T>> = q.iter().map(|&x| Rotation::from_quaternion_unchecked(Quaternion::from_array(x))).collect();
             let mut rows = MeanAccumulator::new();
             rows.add(&rs, weights).unwrap();
             for (l, m) in all_levels(|| {
@@ -1177,16 +1177,22 @@ fn mean_sums_in_lanes_are_the_row_sums() {
             }) {
                 assert_eq!(m, (rows.matrix(), rows.count()), "{l:?} n={n} weighted {}", weights.is_some());
             }
-            let mut mean = [[0.0; 4]];
+            let mut mean = [[T::zero(); 4]];
             batch::mean(&q, weights, &mut mean[..]).unwrap();
             assert_eq!(mean[0], Rotation::mean(&rs, weights).unwrap().to_array(), "n={n}");
         }
     }
     // a non-finite quaternion: the row loop's error, naming the element, at every level
-    let mut q = random_quats::<f64>(300, 42);
-    q[217][2] = f64::NAN;
+    let mut q = random_quats::<T>(300, 42);
+    q[217][2] = T::nan();
     for (l, r) in all_levels(|| MeanAccumulator::new().add_quaternions(&q, None)) {
         let e = r.unwrap_err().to_string();
         assert!(e.contains("217"), "{l:?}: {e}");
     }
+}
+
+#[test]
+fn mean_sums_in_lanes_are_the_row_sums() {
+    mean_sums_case::<f64>();
+    mean_sums_case::<f32>();
 }

@@ -135,22 +135,19 @@ impl MeanAccumulator {
     /// # Errors
     /// As [`add`](Self::add).
     ///
-    /// float64 batches of finite quaternions are summed in SIMD lanes and, from 65,536
-    /// elements, in chunks of 16,384 on rayon's threads (a split into fixed chunks: the same
-    /// sums on any number of threads).
+    /// Batches of finite quaternions are summed in SIMD lanes and, from 65,536 elements, in
+    /// chunks of 16,384 on rayon's threads (a split into fixed chunks: the same sums on any
+    /// number of threads); float32 chunks are converted to float64 (exactly) first.
     pub fn add_quaternions<T: Real>(&mut self, q: &[[T; 4]], weights: Option<&[T]>) -> Result<(), Error> {
-        if let Some(q64) = T::as_f64_records(q) {
-            let w64 = weights.map(T::as_f64_values);
-            if w64 != Some(None) && q.len() >= LANES_FROM && crate::batch::all_finite(q64.as_flattened()) {
-                return self.add_finite_f64(q64, w64.flatten());
-            }
+        if q.len() >= LANES_FROM && crate::batch::all_finite(q.as_flattened()) {
+            return self.add_finite(q, weights);
         }
         self.add_rows(q.iter().copied(), q.len(), weights)
     }
 
-    /// [`add_quaternions`](Self::add_quaternions) for finite float64 quaternions: lanes and
-    /// chunks (or the row loop, for weights whose scale is not a normal power of two).
-    fn add_finite_f64(&mut self, q: &[[f64; 4]], weights: Option<&[f64]>) -> Result<(), Error> {
+    /// [`add_quaternions`](Self::add_quaternions) for finite quaternions: lanes and chunks (or
+    /// the row loop, for weights whose scale is not a normal power of two).
+    fn add_finite<T: Real>(&mut self, q: &[[T; 4]], weights: Option<&[T]>) -> Result<(), Error> {
         let e = super::weight_exponent(WHAT, "mean: weights", weights, q.len())?;
         let mut acc = *self;
         if let Some(e) = e {
@@ -160,9 +157,18 @@ impl MeanAccumulator {
         let Some(factor) = factor else {
             return self.add_rows(q.iter().copied(), q.len(), weights);
         };
-        let part = |(k, chunk): (usize, &[[f64; 4]])| {
+        let part = |(k, chunk): (usize, &[[T; 4]])| {
             let w = weights.map(|w| &w[k * CHUNK..k * CHUNK + chunk.len()]);
-            MeanAccumulator { hi: [0.0; 10], lo: [0.0; 10], scale: acc.scale, count: 0 }.with_sums(chunk, w, factor)
+            let fresh = MeanAccumulator { hi: [0.0; 10], lo: [0.0; 10], scale: acc.scale, count: 0 };
+            match (T::as_f64_records(chunk), w.map(T::as_f64_values)) {
+                (Some(q64), None) => fresh.with_sums(q64, None, factor),
+                (Some(q64), Some(Some(w64))) => fresh.with_sums(q64, Some(w64), factor),
+                _ => {
+                    let q64: Vec<[f64; 4]> = chunk.iter().map(|r| r.map(T::as_f64)).collect();
+                    let w64: Option<Vec<f64>> = w.map(|w| w.iter().map(|x| x.as_f64()).collect());
+                    fresh.with_sums(&q64, w64.as_deref(), factor)
+                }
+            }
         };
         let parts: Vec<MeanAccumulator> = if q.len() >= PARALLEL_FROM {
             use rayon::prelude::*;
