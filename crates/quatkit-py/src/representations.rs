@@ -526,8 +526,7 @@ pub(crate) fn grouped_mean<T: Elem, const N: usize>(
             };
             // name a bad weight by its index among the elements, before any transposition (a
             // branch-free pass first: 10⁶ weights went through the branchy search in ~1 ms)
-            let all_good = full.iter().fold(true, |ok, x| ok & (*x >= T::zero()) & (*x <= T::max_value()));
-            let bad = if all_good { None } else { full.iter().position(|x| !x.is_finite() || *x < T::zero()) };
+            let bad = if quatkit::batch::all_finite_non_negative(&full) { None } else { full.iter().position(|x| !x.is_finite() || *x < T::zero()) };
             if let Some(i) = bad {
                 return Err(PyValueError::new_err(format!(
                     "{ctx}: weights must be finite and non-negative, but the weight of {noun} {} is {}",

@@ -1111,47 +1111,48 @@ fn euler_angles_agree_with_the_scalar_methods() {
 fn euler_round_trip_within_1e15_rad_at_every_level() {
     use std::f64::consts::{FRAC_PI_2, PI};
     let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(35);
-    let mut worst: Vec<(Level, Worst)> = Vec::new();
-    for seq in euler_sequences() {
-        let axes = seq.axes().to_vec();
-        let locks: &[f64] = if axes[0] == axes[2] { &[0.0, PI] } else { &[-FRAC_PI_2, FRAC_PI_2] };
-        let mut angles = Vec::new();
-        for k in 0..=16 {
-            let delta = if k == 0 { 0.3 } else { 10f64.powi(-k) };
-            for &lock in locks {
-                let mid = if lock > 0.0 { lock - delta } else { lock + delta };
-                for _ in 0..20 {
-                    angles.extend([rng.random_range(-PI..PI), mid, rng.random_range(-PI..PI)]);
+    // for each sequence, angle triples approaching its locks from 0.3 down to 1e-16
+    let sweeps: Vec<_> = euler_sequences()
+        .into_iter()
+        .map(|seq| {
+            let axes = seq.axes().to_vec();
+            let locks: &[f64] = if axes[0] == axes[2] { &[0.0, PI] } else { &[-FRAC_PI_2, FRAC_PI_2] };
+            let mut angles = Vec::new();
+            for k in 0..=16 {
+                let delta = if k == 0 { 0.3 } else { 10f64.powi(-k) };
+                for &lock in locks {
+                    let mid = if lock > 0.0 { lock - delta } else { lock + delta };
+                    for _ in 0..20 {
+                        angles.extend([rng.random_range(-PI..PI), mid, rng.random_range(-PI..PI)]);
+                    }
                 }
             }
-        }
-        let n = angles.len() / 3;
-        for (l, err) in all_levels(|| {
-            let mut q = vec![[0.0; 4]; n];
-            batch::from_euler(seq, &angles, &mut q[..]).unwrap();
-            let mut e = vec![[0.0; 3]; n];
-            batch::to_euler(seq, &q, &mut e[..]).unwrap();
-            let mut back = vec![[0.0; 4]; n];
-            batch::from_euler(seq, e.as_flattened(), &mut back[..]).unwrap();
-            (0..n).map(|i| rot(Quaternion::from_array(q[i])).angle_to(rot(Quaternion::from_array(back[i])))).collect::<Vec<f64>>()
-        }) {
-            let k = match worst.iter().position(|(w, _)| *w == l) {
-                Some(k) => k,
-                None => {
-                    worst.push((l, Worst::new("Euler round trip to the lock, batch", "rad")));
-                    worst.len() - 1
-                }
-            };
+            (seq, angles)
+        })
+        .collect();
+    let round_trips = || {
+        sweeps
+            .iter()
+            .map(|(seq, angles)| {
+                let n = angles.len() / 3;
+                let mut q = vec![[0.0; 4]; n];
+                batch::from_euler(*seq, angles, &mut q[..]).unwrap();
+                let mut e = vec![[0.0; 3]; n];
+                batch::to_euler(*seq, &q, &mut e[..]).unwrap();
+                let mut back = vec![[0.0; 4]; n];
+                batch::from_euler(*seq, e.as_flattened(), &mut back[..]).unwrap();
+                (0..n).map(|i| rot(Quaternion::from_array(q[i])).angle_to(rot(Quaternion::from_array(back[i])))).collect::<Vec<f64>>()
+            })
+            .collect::<Vec<_>>()
+    };
+    for (l, errors) in all_levels(round_trips) {
+        let mut worst = Worst::new("Euler round trip to the lock, batch", "rad");
+        for ((seq, angles), err) in sweeps.iter().zip(&errors) {
             for (i, e) in err.iter().enumerate() {
-                worst[k].1.see(*e, || format!("{seq} {l:?} element {i} {:?}", &angles[3 * i..3 * i + 3]));
+                worst.see(*e, || format!("{seq} {l:?} element {i} {:?}", &angles[3 * i..3 * i + 3]));
             }
         }
-    }
-    for (_, w) in &worst {
-        println!("{:?} {:.3e} at {}", w.name, w.value, w.at);
-    }
-    for (_, w) in worst {
-        w.check(1e-15);
+        worst.check(1e-15);
     }
 }
 

@@ -23,7 +23,26 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// assert!(!quatkit::batch::all_finite(&[1.0, f64::NAN]));
 /// ```
 pub fn all_finite<T: Real>(values: &[T]) -> bool {
-    let blocks = |c: &[T]| c.chunks(256).all(|b| b.iter().fold(true, |ok, v| ok & v.all_finite_flag()));
+    all_in_blocks(values, |v| v.all_finite_flag())
+}
+
+/// `true` when every value is finite and not negative (weights), by the same passes as
+/// [`all_finite`].
+///
+/// ```
+/// assert!(quatkit::batch::all_finite_non_negative(&[0.0, -0.0, 2.0, f64::MAX]));
+/// assert!(!quatkit::batch::all_finite_non_negative(&[1.0, -1e-300]));
+/// assert!(!quatkit::batch::all_finite_non_negative(&[f64::NAN]));
+/// ```
+pub fn all_finite_non_negative<T: Real>(values: &[T]) -> bool {
+    all_in_blocks(values, |v| (v >= T::zero()) & (v <= T::max_value()))
+}
+
+/// `flag` of every value, combined with `&` without a branch (so that it vectorises) over
+/// blocks of 256, the blocks on rayon's threads from [`PARALLEL_THRESHOLD`] values on.
+#[inline]
+fn all_in_blocks<T: Real>(values: &[T], flag: impl Fn(T) -> bool + Sync) -> bool {
+    let blocks = |c: &[T]| c.chunks(256).all(|b| b.iter().fold(true, |ok, &v| ok & flag(v)));
     if values.len() < PARALLEL_THRESHOLD {
         blocks(values)
     } else {

@@ -40,7 +40,7 @@ mod representations;
 pub mod rigid;
 pub mod shape;
 
-pub use checked::all_finite;
+pub use checked::{all_finite, all_finite_non_negative};
 pub use output::{in_runs, run_length, Append, Output, Slots, Uninit, BLOCK, CHUNK, PARALLEL_THRESHOLD};
 pub(crate) use output::try_fill_from;
 pub use representations::{from_euler, from_gibbs, from_mrp, from_two_vectors, mean, to_euler, to_gibbs, to_mrp};

@@ -3,7 +3,7 @@
 //! Conventions and errors as in the [parent module](super).
 
 use super::kernel::{map1, try_map1, try_map2, try_map_index};
-use crate::convert::euler::{EulerSequence, SolvedAxes};
+use crate::convert::euler::EulerSequence;
 use crate::estimate::mean::MeanAccumulator;
 use crate::simd::euler::{FromEuler, ToEuler};
 use super::output::Output;
@@ -54,7 +54,7 @@ pub fn to_euler<T: Real>(seq: EulerSequence, q: &[[T; 4]], out: impl Output<[T; 
     Rotation::<T>::identity().to_euler_seq(seq)?;
     let locks = AtomicUsize::new(0);
     // every lock goes through the kernel's scalar method, which counts it
-    crate::simd::run::run1(ToEuler { seq, axes: SolvedAxes::of(seq), locks: &locks }, ("q", q), out)?;
+    crate::simd::run::run1(ToEuler::new(seq, &locks), ("q", q), out)?;
     Ok(locks.into_inner())
 }
 

@@ -204,6 +204,25 @@ impl SolvedAxes {
         let eps = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
         SolvedAxes { i, j, k, proper, eps, intrinsic: seq.intrinsic }
     }
+
+    /// The four arguments `(a, b, c, d)` of the direct method's `atan2`s for the quaternion
+    /// `q = [w, x, y, z]`: `β = 2 atan2(hypot(c, d), hypot(a, b))`, half-sum `atan2(b, a)`,
+    /// half-difference `atan2(d, c)`. For a proper sequence `(w, q_i, q_j, ε q_k)`; for a
+    /// Tait–Bryan one the same after the quarter turn about `j`,
+    /// `(w − q_j, q_i + ε q_k, w + q_j, ε q_k − q_i)`. Generic as [`axis_quaternion`] (the scalar
+    /// method and the lane kernel), with `eps` the lanes' or the scalar `ε`.
+    #[inline(always)]
+    pub(crate) fn direct_arguments<X>(&self, q: [X; 4], eps: X) -> [X; 4]
+    where
+        X: Copy + Add<Output = X> + Sub<Output = X> + Mul<Output = X>,
+    {
+        let (w, qi, qj, qk) = (q[0], q[self.i + 1], q[self.j + 1], q[self.k + 1]);
+        if self.proper {
+            [w, qi, qj, eps * qk]
+        } else {
+            [w - qj, qi + eps * qk, w + qj, eps * qk - qi]
+        }
+    }
 }
 
 /// The low part of `π/2` in `T`: `(β − π/2_T) − lo` subtracts π/2 with no rounding of it
@@ -318,15 +337,9 @@ impl<T: Real> Rotation<T> {
     /// stall was a third of the batch's time outside `atan2`/`hypot` (perf).
     #[inline(always)]
     pub(crate) fn to_checked_euler(self, seq: EulerSequence) -> Euler<T> {
-        let SolvedAxes { i, j, k, proper, eps, .. } = SolvedAxes::of(seq);
-        let eps = T::lit(eps);
-        let q = self.quaternion().to_array();
-        let (w, qi, qj, qk) = (q[0], q[i + 1], q[j + 1], q[k + 1]);
-        let (a, b, c, d) = if proper {
-            (w, qi, qj, eps * qk)
-        } else {
-            (w - qj, qi + eps * qk, w + qj, eps * qk - qi)
-        };
+        let axes = SolvedAxes::of(seq);
+        let (proper, eps) = (axes.proper, T::lit(axes.eps));
+        let [a, b, c, d] = axes.direct_arguments(self.quaternion().to_array(), eps);
         let (ab, cd) = (a.hypot(b), c.hypot(d));
         let mut beta = T::lit(2.0) * cd.atan2(ab);
         let half_sum = b.atan2(a);

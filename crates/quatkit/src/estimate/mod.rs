@@ -56,8 +56,7 @@ pub(crate) fn weight_exponent<T: Real>(
     // branch-free passes that vectorise (finite and non-negative; the largest by its bits,
     // which order non-negative floats, +0.0 turning −0 into +0); the loop below only to name
     // the first bad weight
-    let good = w.chunks(256).all(|c| c.iter().fold(true, |ok, &x| ok & (x >= T::zero()) & (x <= T::max_value())));
-    if good {
+    if crate::batch::all_finite_non_negative(w) {
         let bits = w.iter().fold(0u64, |m, &x| m.max((x.as_f64() + 0.0).to_bits()));
         let largest = T::lit(f64::from_bits(bits));
         return Ok((largest > T::zero()).then(|| exponent(largest)));

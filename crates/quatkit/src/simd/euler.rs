@@ -63,9 +63,17 @@ impl<T: Real> Kernel1<T> for FromEuler {
 /// `batch::to_euler` ([`Rotation::to_euler_seq`]); the scalar method counts the gimbal
 /// locks in `locks` (every lock lane goes to it).
 pub(crate) struct ToEuler<'a> {
-    pub seq: EulerSequence,
-    pub axes: SolvedAxes,
-    pub locks: &'a AtomicUsize,
+    seq: EulerSequence,
+    /// `seq`'s axes, resolved once for the batch.
+    axes: SolvedAxes,
+    locks: &'a AtomicUsize,
+}
+
+impl<'a> ToEuler<'a> {
+    /// The kernel of a 3-axis `seq`, counting locks in `locks`.
+    pub(crate) fn new(seq: EulerSequence, locks: &'a AtomicUsize) -> Self {
+        ToEuler { seq, axes: SolvedAxes::of(seq), locks }
+    }
 }
 
 /// `x` wrapped into `(−π, π]` as the scalar `wrap`, by selects.
@@ -87,11 +95,10 @@ impl<T: Real> Kernel1<T> for ToEuler<'_> {
 
     #[inline(always)]
     fn lanes<S: Simd>(&self, _: S, q: Q<S, T>) -> (P<S, T>, M<S, T>) {
-        let SolvedAxes { i, j, k, proper, eps, intrinsic } = self.axes;
+        let SolvedAxes { proper, intrinsic, .. } = self.axes;
         let w = q[0];
-        let (qi, qj, qk) = (q[i + 1], q[j + 1], q[k + 1]);
-        let eps = w.lit(eps);
-        let (a, b, c, d) = if proper { (w, qi, qj, eps * qk) } else { (w - qj, qi + eps * qk, w + qj, eps * qk - qi) };
+        let eps = w.lit(self.axes.eps);
+        let [a, b, c, d] = self.axes.direct_arguments(q, eps);
         let (ab2, cd2) = (a * a + b * b, c * c + d * d);
         // a zero pair is a gimbal lock, a tiny one would lose digits to underflow: scalar
         let ok = direct_norm_ok(ab2) & direct_norm_ok(cd2);

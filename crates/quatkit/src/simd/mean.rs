@@ -4,18 +4,15 @@
 //! the data among lanes is one more way of splitting the sum, which the accumulator's
 //! compensated sums make immaterial (exact to about `n ε²`, rounded once at the end).
 
-use super::layout::Elem;
+use super::layout::{Elem, MAX_LANES};
 use super::math::two_sum;
 use super::{Lanes, V};
 use pulp::{Simd, WithSimd};
 
-/// The most lanes of `f64` (AVX-512).
-pub(crate) const MAX_F64_LANES: usize = 8;
-
 /// The partial sums of each lane (lanes `0 .. lanes` used) over the first `done` elements.
 pub(crate) struct LaneSums {
-    pub hi: [[f64; MAX_F64_LANES]; 10],
-    pub lo: [[f64; MAX_F64_LANES]; 10],
+    pub hi: [[f64; MAX_LANES]; 10],
+    pub lo: [[f64; MAX_LANES]; 10],
     pub lanes: usize,
     pub done: usize,
 }
@@ -35,7 +32,7 @@ impl WithSimd for Accumulate<'_> {
     #[inline(always)]
     fn with_simd<S: Simd>(self, s: S) -> LaneSums {
         let l = <f64 as Lanes>::lanes::<S>();
-        debug_assert!(l <= MAX_F64_LANES);
+        debug_assert!(l <= MAX_LANES);
         let zero = V::splat(s, 0.0);
         let (mut hi, mut lo) = ([zero; 10], [zero; 10]);
         let factor = V::splat(s, self.factor);
@@ -54,7 +51,7 @@ impl WithSimd for Accumulate<'_> {
                 lo[k] = lo[k] + err;
             }
         }
-        let mut out = LaneSums { hi: [[0.0; MAX_F64_LANES]; 10], lo: [[0.0; MAX_F64_LANES]; 10], lanes: l, done: groups * l };
+        let mut out = LaneSums { hi: [[0.0; MAX_LANES]; 10], lo: [[0.0; MAX_LANES]; 10], lanes: l, done: groups * l };
         for k in 0..10 {
             <f64 as Elem<f64>>::store(s, hi[k], &mut out.hi[k][..l]);
             <f64 as Elem<f64>>::store(s, lo[k], &mut out.lo[k][..l]);
