@@ -3,7 +3,7 @@
 //!
 //! A [`Batch<T, N>`] is a shape plus its elements `[T; N]` in C order (`N = 4` by default:
 //! quaternions; 7 for transforms `[w, x, y, z, t_x, t_y, t_z]`, 8 for dual quaternions),
-//! either one inline (any batch of one element) or a shared, immutable `Arc<Vec<[T; N]>>`. Nothing in it is ever
+//! either one inline (shape `()`) or a shared, immutable `Arc<Vec<[T; N]>>` with its shape. Nothing in it is ever
 //! written after construction, so objects can share a buffer (`r.quaternion`, reshapes,
 //! iteration) and NumPy can be shown read-only views of it ([`Batch::view`]) whose base
 //! is a [`SharedBuffer`] — a Rust object that keeps the `Arc` alive and exposes no buffer
@@ -49,22 +49,24 @@ impl Elem for f32 {
     }
 }
 
-/// The elements of a batch.
+/// The elements of a batch and its shape.
 #[derive(Clone)]
 enum Items<T, const N: usize> {
-    /// A batch of one element (of any shape of size 1), stored inline.
+    /// One element of shape `()`, stored inline: no heap allocation for the commonest
+    /// object, and a Python object of 72 bytes (with its GC header) instead of 88, which
+    /// CPython's allocator serves from a smaller size class.
     One([T; N]),
-    /// Any other batch: shared, never written.
-    Shared(Arc<Buffer<[T; N]>>),
+    /// Any other batch (a batch of one element with a non-empty shape included): the
+    /// elements, shared and never written, and the leading shape.
+    Shared(Arc<Buffer<[T; N]>>, Box<[usize]>),
 }
 
 /// Elements `[T; N]` of one precision with a shape: the data of an array class.
 ///
-/// Invariant: the number of items is the product of `shape` (checked by every constructor).
+/// Invariant: the number of items is the product of the shape (checked by every constructor).
 #[derive(Clone)]
 pub struct Batch<T, const N: usize = 4> {
     items: Items<T, N>,
-    shape: Box<[usize]>,
 }
 
 /// The word for `N`-wide elements in messages.
@@ -80,7 +82,7 @@ fn noun(n: usize) -> &'static str {
 impl<T: Elem, const N: usize> Batch<T, N> {
     /// One element, shape `()`.
     pub fn one(q: [T; N]) -> Self {
-        Batch { items: Items::One(q), shape: Box::new([]) }
+        Batch { items: Items::One(q) }
     }
 
     /// `items` with `shape` (C order).
@@ -100,14 +102,14 @@ impl<T: Elem, const N: usize> Batch<T, N> {
             )));
         }
         crate::output::check_dims(shape, &[N])?;
-        let items = match items.as_slice() {
-            [q] => Items::One(*q),
-            _ => Items::Shared(Arc::new(items)),
+        let items = match (items.as_slice(), shape) {
+            ([q], []) => Items::One(*q),
+            _ => Items::Shared(Arc::new(items), shape.into()),
         };
-        Ok(Batch { items, shape: shape.into() })
+        Ok(Batch { items })
     }
 
-    /// The same quaternions with another shape of the same size (no copy).
+    /// The same quaternions with another shape of the same size (no copy of a shared buffer).
     ///
     /// # Errors
     /// As [`Batch::new`].
@@ -121,20 +123,28 @@ impl<T: Elem, const N: usize> Batch<T, N> {
             )));
         }
         crate::output::check_dims(shape, &[N])?;
-        Ok(Batch { items: self.items.clone(), shape: shape.into() })
+        let items = match (self.items(), shape, &self.items) {
+            ([q], [], _) => Items::One(*q),
+            (_, _, Items::Shared(v, _)) => Items::Shared(Arc::clone(v), shape.into()),
+            (all, _, Items::One(_)) => Items::Shared(Arc::new(all.to_vec().into()), shape.into()),
+        };
+        Ok(Batch { items })
     }
 
     /// The elements, C order.
     pub fn items(&self) -> &[[T; N]] {
         match &self.items {
             Items::One(q) => std::slice::from_ref(q),
-            Items::Shared(v) => v.as_slice(),
+            Items::Shared(v, _) => v.as_slice(),
         }
     }
 
     /// The leading shape (`()` for one element).
     pub fn shape(&self) -> &[usize] {
-        &self.shape
+        match &self.items {
+            Items::One(_) => &[],
+            Items::Shared(_, shape) => shape,
+        }
     }
 
     /// The number of elements.
@@ -149,23 +159,23 @@ impl<T: Elem, const N: usize> Batch<T, N> {
 
     /// The single element of a shape-`()` batch.
     pub fn single(&self) -> Option<[T; N]> {
-        match (&self.items, self.shape.is_empty()) {
-            (Items::One(q), true) => Some(*q),
-            _ => None,
+        match &self.items {
+            Items::One(q) => Some(*q),
+            Items::Shared(..) => None,
         }
     }
 
     /// The components as a read-only NumPy array `shape + (N,)`: a view of the shared
-    /// buffer (no copy), or a small new array for a batch of one.
+    /// buffer (no copy), or a small new array for a single element.
     pub fn view<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
-        let mut dims = self.shape.to_vec();
+        let mut dims = self.shape().to_vec();
         dims.push(N);
         let arr = match &self.items {
             Items::One(q) => {
                 let copy = crate::output::to_numpy(py, q.to_vec(), dims)?;
                 (*copy.try_readwrite().map_err(crate::errors::internal)?.make_nonwriteable()).clone()
             }
-            Items::Shared(v) => {
+            Items::Shared(v, _) => {
                 let owner = Bound::new(py, SharedBuffer { _items: Box::new(Arc::clone(v)) })?.into_any();
                 lend_to_numpy(v.as_slice().as_flattened(), &dims, owner, false)?
             }
