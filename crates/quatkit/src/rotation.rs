@@ -141,7 +141,8 @@ impl<T: Real> Rotation<T> {
     /// [`apply_expanded`](Self::apply_expanded) and the matrix of [`Rotation::to_matrix`].
     ///
     /// Any finite `p` works, `[1.7e308; 3]` included: the correction `c = s t + v × t` is
-    /// formed from `p/8` (exactly), as `c/2`, and added in two halves, `(p + c/2) + c/2`, where
+    /// formed as `c/16` from `t/16 = (v/8) × p` (exactly), scaled to `c/2`, and added in two
+    /// halves, `(p + c/2) + c/2`, where
     /// `p + c/2 = (p + p')/2` lies between the input and the result: no intermediate
     /// overflows, and the identity returns `p` bit for bit. Only a component whose true value is
     /// beyond the largest float is `±∞` (never NaN); [`crate::batch::apply`] reports that as
@@ -149,7 +150,9 @@ impl<T: Real> Rotation<T> {
     #[inline]
     pub fn apply(self, p: [T; 3]) -> [T; 3] {
         let v = self.q.vector();
-        let t16 = vec3::cross(v, vec3::scale(p, T::lit(0.125))); // t/16, exactly
+        // the scaling by 1/8 rides on the quaternion (exact, and off the path from p); the
+        // one by 8 comes after the sum, whose terms may be up to 8 times larger than it
+        let t16 = vec3::cross(vec3::scale(v, T::lit(0.125)), p); // t/16 = (v/8) × p
         let w = vec3::add(vec3::scale(t16, self.q.w), vec3::cross(v, t16)); // c/16
         let half = vec3::scale(w, T::lit(8.0)); // c/2
         vec3::add(vec3::add(p, half), half)

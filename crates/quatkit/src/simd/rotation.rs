@@ -187,13 +187,13 @@ impl<T: Real> Kernel1<T> for ToMatrix {
     }
 }
 
-/// `t16 = v × (p/8)`, `c/16 = s t16 + v × t16`, `p' = (p + c/2) + c/2`: [`Rotation::apply`]'s
-/// overflow-safe form (with `v` negated for the inverse rotation).
+/// `t16 = (v/8) × p`, `c/16 = s t16 + v × t16`, `p' = (p + c/2) + c/2`: [`Rotation::apply`]'s
+/// overflow-safe form, bit for bit (with `v` negated for the inverse rotation).
 #[inline(always)]
 pub(crate) fn rotate<S: Simd, T: Real>([s, x, y, z]: Q<S, T>, p: P<S, T>) -> P<S, T> {
     let v = [x, y, z];
     let eighth = s.lit(0.125);
-    let t16 = cross(v, [p[0] * eighth, p[1] * eighth, p[2] * eighth]);
+    let t16 = cross([x * eighth, y * eighth, z * eighth], p);
     let vt = cross(v, t16);
     let eight = s.lit(8.0);
     let half = [(t16[0] * s + vt[0]) * eight, (t16[1] * s + vt[1]) * eight, (t16[2] * s + vt[2]) * eight];
