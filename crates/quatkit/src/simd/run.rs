@@ -153,10 +153,23 @@ macro_rules! runner {
             fn with_simd<S: Simd>(self, s: S) {
                 let l = T::lanes::<S>();
                 let $block { k, $($arg,)+ start, out, first } = self;
-                for (g, chunk) in out.chunks_mut(l).enumerate() {
-                    let (i, m) = (start + g * l, chunk.len());
+                // two groups of lanes per step, both computed before either is stored: their
+                // dependency chains (atan2's divisions and polynomial, sin/cos) overlap
+                let mut pairs = out.chunks_exact_mut(2 * l);
+                let mut i = start;
+                for pair in &mut pairs {
+                    let (lo, hi) = pair.split_at_mut(l);
+                    let (r0, ok0) = k.lanes(s, $($arg.regs::<S, T>(s, i, l)),+);
+                    let (r1, ok1) = k.lanes(s, $($arg.regs::<S, T>(s, i + l, l)),+);
+                    put(s, r0, ok0, lo, i, first, |j| k.scalar($($arg.at(j)),+));
+                    put(s, r1, ok1, hi, i + l, first, |j| k.scalar($($arg.at(j)),+));
+                    i += 2 * l;
+                }
+                for chunk in pairs.into_remainder().chunks_mut(l) {
+                    let m = chunk.len();
                     let (r, ok) = k.lanes(s, $($arg.regs::<S, T>(s, i, m)),+);
                     put(s, r, ok, chunk, i, first, |j| k.scalar($($arg.at(j)),+));
+                    i += m;
                 }
             }
         }
