@@ -6,10 +6,12 @@
 //! * [`Rotation::nlerp`] — the same on the shortest path (`q1` flipped when `q0·q1 < 0`).
 //! * [`Rotation::slerp`] — constant angular speed on the shortest path:
 //!   `Slerp(q0, q1, h) = (q1 q0*)^h q0`, evaluated in the equivalent sin-weights form
-//!   `[sin((1−h)Ω) q0 + sin(hΩ) q1] / sin Ω`, with `Ω ∈ [0, π/2]` from `atan2` and the weights
-//!   written with `sinc`, so it is exact to rounding at every separation: no switch to Lerp
-//!   for nearly equal inputs, and no division by a small `sin Ω` (on the shortest path
-//!   `Ω ≤ π/2`, so nearly opposite rotations are well-conditioned too).
+//!   `[sin((1−h)Ω) q0 + sin(hΩ) q1] / sin Ω`, with `Ω/2 = atan2(|q1 − q0|, |q1 + q0|)` and the
+//!   weights formed from the one angle `hΩ` and those two norms (`sin Ω` as a ratio of them,
+//!   never `sin` of a rounded `Ω`), so it is exact to rounding at every separation: no switch
+//!   to Lerp for nearly equal inputs (the small `sin(hΩ)` and `sin Ω` keep their relative
+//!   accuracy), and on the shortest path `Ω ≤ π/2`, so nearly opposite rotations are
+//!   well-conditioned too.
 
 use crate::error::{Error, Num};
 use crate::quaternion::Quaternion;
@@ -58,8 +60,10 @@ impl<T: Real> Rotation<T> {
     /// Spherical linear interpolation on the shortest path, `h ∈ [0, 1]` (other `h`
     /// extrapolate along the same great circle). `slerp(r0, r1, 0) = r0` and
     /// `slerp(r0, r1, 1) = ±r1` exactly; the result is unit to 2 ulp for every finite `h`,
-    /// `slerp(identity, r, 1e300)` included (far outside `[−4, 5]` the form
-    /// `q0 cos(hΩ) + u sin(hΩ)`, one angle, replaces the two sine weights, which would cancel).
+    /// `slerp(identity, r, 1e300)` included. The weights `sin((1 − h)Ω)/sin Ω` and
+    /// `sin(hΩ)/sin Ω` come from the one angle `hΩ` and the two norms `|q1 − q0|`, `|q1 + q0|`;
+    /// far outside `[−4, 5]` the tangent form `q0 cos(hΩ) + u sin(hΩ)` takes over, its unit
+    /// tangent `u` formed without cancellation.
     ///
     /// ```
     /// use quatkit::Rotation;
@@ -79,24 +83,24 @@ impl<T: Real> Rotation<T> {
         }
         // Ω: the angle between q0 and q1 as 4-vectors, half the rotation angle between them.
         let d = q1 - q0;
-        let omega = T::lit(2.0) * d.norm().atan2((q0 + q1).norm());
+        let (dn, an) = (d.norm(), (q0 + q1).norm());
+        let omega = T::lit(2.0) * dn.atan2(an);
         if omega == T::zero() {
             return Rotation::from_quaternion_unchecked(q0);
         }
         if h < T::lit(-4.0) || h > T::lit(5.0) {
             return Rotation::from_product(far_slerp(q0, d, omega, h));
         }
-        let g = T::one() - h;
-        let (w0, w1) = if omega > T::lit(0.01) {
-            // divisions, not a reciprocal
-            let s = omega.sin();
-            ((g * omega).sin() / s, (h * omega).sin() / s)
-        } else {
-            // sin(gΩ)/sin Ω = g·sinc(gΩ)/sinc(Ω), exact as Ω → 0.
-            let s = omega.sinc();
-            (g * (g * omega).sinc() / s, h * (h * omega).sinc() / s)
-        };
-        Rotation::from_product(q0 * w0 + q1 * w1)
+        // The midpoint form: with m = (q0 + q1)/a and t = (q1 − q0)/d (a = |q0 + q1|,
+        // d = |q1 − q0|, orthogonal unit vectors for unit q0, q1), q0 = m cos(Ω/2) − t sin(Ω/2)
+        // and q1 = m cos(Ω/2) + t sin(Ω/2), so the point hΩ along the arc from q0 is
+        // m cos φ + t sin φ, φ = (h − ½)Ω: the sin-weights form's value from one angle (one
+        // sincos where the two weights took three sines). Each term keeps its relative accuracy,
+        // so the result is a few ulp from the arc at every separation, and exactly the
+        // normalised midpoint at h = ½.
+        let phi = (h - T::lit(0.5)) * omega;
+        let (s, c) = phi.sin_cos();
+        Rotation::from_product((q0 + q1) * (c / an) + d * (s / dn))
     }
 
     /// Slerp in the lecture's power form, `(q1 q0*)^h q0`, evaluated through the rotation

@@ -565,9 +565,13 @@ fn slerp_case<T: Real>() {
         let (reference, others) = at_each_level(|| every_output!(n, |o| batch::slerp(&a, &b, &h, o)).unwrap());
         for (l, got) in others {
             for i in 0..n {
-                // radians between the two results, scaled by how far h reaches
+                // radians between the two results, scaled by how far h reaches; plus what the two
+                // paths' arctangents of Ω/2 ≤ π/4 may differ by (2.5 ulp in the lanes, 0.5 in
+                // libm: 3 ulp = 1.5 ε, so 3ε in Ω), which the midpoint form m cos φ + t sin φ moves
+                // by |h − ½| in φ = (h − ½)Ω, twice that in the rotation angle
                 let e = Rotation::from_quaternion_unchecked(Quaternion::from_array(got[i])).angle_to(Rotation::from_quaternion_unchecked(Quaternion::from_array(reference[i])));
-                let bound = T::lit(trig_ulps::<T>()) * T::epsilon() * (T::one() + T::lit(2.0) * h[i].abs());
+                let eps = T::epsilon();
+                let bound = T::lit(trig_ulps::<T>()) * eps * (T::one() + T::lit(2.0) * h[i].abs()) + T::lit(6.0) * eps * (h[i] - T::lit(0.5)).abs();
                 assert!(e <= bound, "slerp {l:?} n={n} element {i} h={:?}: {:?} vs {:?} ({e:?} rad)", h[i], got[i], reference[i]);
                 // (h = 1 returns the caller's q1 as given, unit or not)
                 assert!(i % 5 == 2 || unit_error(got[i]) <= 2.0, "slerp {l:?} element {i} not unit");

@@ -41,17 +41,13 @@ impl<T: Real> Kernel3<T> for Slerp {
         let (d2, a2) = (sum_squares(d), sum_squares(a));
         let d_zero = max_abs(d).eq(zero);
         let norms_ok = (direct_norm_ok(d2) | d_zero) & direct_norm_ok(a2);
-        let omega = h.lit(2.0) * atan2(d2.sqrt(), a2.sqrt());
-        let g = one - h;
-        let (sa, _, ok_a) = sin_cos(omega);
-        let (sg, _, ok_g) = sin_cos(g * omega);
-        let (sh, _, ok_h) = sin_cos(h * omega);
-        // sin(gΩ)/sin Ω for every Ω: the scalar method's sinc quotient below Ω = 0.01 is the
-        // same number, and the vector sines keep their relative accuracy at small arguments
-        // (no reduction there); Ω is at least ~2⁻⁴⁵⁰ in the lanes [`direct_norm_ok`] lets through.
-        // Two divisions instead of seven (perf: the divider was the kernel's bottleneck).
-        let (w0, w1) = (sg / sa, sh / sa);
-        let (q, near) = from_product(plus(scale(q0, w0), scale(q1, w1)));
+        let (dn, an) = (d2.sqrt(), a2.sqrt());
+        let omega = h.lit(2.0) * atan2(dn, an);
+        // The midpoint form, as the scalar method: r = m cos φ + t sin φ, φ = (h − ½)Ω, in the
+        // frame of m = (q0 + q1)/a and t = (q1 − q0)/d (one sine and cosine where the two sine
+        // weights took three; see `Rotation::slerp`).
+        let (sp, cp, ok_h) = sin_cos((h - h.lit(0.5)) * omega);
+        let (q, near) = from_product(plus(scale(a, cp / an), scale(d, sp / dn)));
         // the exact ends
         let at0 = h.eq(zero) | omega.eq(zero);
         let at1 = h.eq(one);
@@ -60,7 +56,7 @@ impl<T: Real> Kernel3<T> for Slerp {
             *o = at0.select(a, at1.select(b, *o));
         }
         let in_range = h.lit(-4.0).le(h) & h.le(h.lit(5.0));
-        let ok = norms_ok & ((ok_a & ok_g & ok_h & near & in_range) | at0 | at1);
+        let ok = norms_ok & ((ok_h & near & in_range) | at0 | at1);
         (out, ok)
     }
 
