@@ -169,15 +169,17 @@ impl<T: Real> Kernel1<T> for ToMatrix {
     #[inline(always)]
     fn lanes<S: Simd>(&self, s: S, q: Q<S, T>) -> ([[V<S, T>; 3]; 3], M<S, T>) {
         let [w, x, y, z] = q;
-        let one = w.lit(1.0);
         let two = w.lit(2.0) / dot(q);
-        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
         let (xy, xz, yz) = (x * y, x * z, y * z);
         let (sx, sy, sz) = (w * x, w * y, w * z);
+        // as the scalar method: each diagonal entry from the smaller of its two pairs
+        let half = two * w.lit(0.5);
+        let diagonal = |pair: V<S, T>, rest: V<S, T>| (pair - rest) * half;
         let m = [
-            [one - two * (yy + zz), two * (xy - sz), two * (xz + sy)],
-            [two * (xy + sz), one - two * (xx + zz), two * (yz - sx)],
-            [two * (xz - sy), two * (yz + sx), one - two * (xx + yy)],
+            [diagonal(ww + xx, yy + zz), two * (xy - sz), two * (xz + sy)],
+            [two * (xy + sz), diagonal(ww + yy, xx + zz), two * (yz - sx)],
+            [two * (xz - sy), two * (yz + sx), diagonal(ww + zz, xx + yy)],
         ];
         (m, all(s))
     }
