@@ -109,14 +109,19 @@ def test_pow():
 def test_spline_secant_extrapolation_matches_scipy():
     sp = pytest.importorskip("scipy.spatial.transform")
     times = np.array([0.0, 1.0, 2.5, 3.0, 4.5])
-    keys = Rotation.random(5, rng=11)
+    # Keys a few tenths of a radian apart: scipy solves for the knot rates by a fixed-point
+    # iteration (at most 10 steps, to 1e-9) that stops short for widely separated keys (five
+    # Haar-random keys gave jumps of the angular acceleration at its knots up to 2e-3 rad/s²,
+    # ours 1e-8 at the finite difference used, and the two splines 1e-8 to 1e-4 apart).
+    steps = 0.15 * Rotation.random(5, rng=12).as_rotvec()
+    keys = Rotation.random(rng=11) * Rotation.from_rotvec(np.cumsum(steps, axis=0))
     ours = qk.RotationSpline(times, keys, start="secant", end="secant", extrapolate=True)
     theirs = sp.RotationSpline(times, keys.to_scipy())
     t = np.linspace(-1, 5.5, 131)
     r = ours(t)
-    assert np.max(r.distance(Rotation.from_scipy(theirs(t)))) < 1e-8  # scipy's solve stops at 1e-9
+    assert np.max(r.distance(Rotation.from_scipy(theirs(t)))) < 5e-11  # 7.7e-12 measured
     body = r.apply(ours(t, 1), inverse=True)
-    assert np.max(np.abs(body - theirs(t, 1))) < 1e-7
+    assert np.max(np.abs(body - theirs(t, 1))) < 1e-10  # 1.7e-11 measured
     with pytest.raises(ValueError, match="outside"):
         qk.RotationSpline(times, keys)(5.0)
     # extrapolation continues the end cubics: two keys give constant-rate motion

@@ -516,8 +516,13 @@ fn apply_huge<T: Real>() {
     let mut out = vec![[T::zero(); 3]; 5];
     batch::apply(&[Rotation::<T>::identity().to_array()], &[v], &mut out).unwrap();
     assert!(out.iter().all(|o| *o == v));
-    // others: the rotated vector, or (batch) an error where a component overflows
-    let rs = randoms::<T>(14, 300);
+    // others: the rotated vector, or (batch) an error where a component overflows. Few
+    // random rotations keep every component of R v below the largest float (v is 1.64 times
+    // it long: 0.57 % of directions), so the turns about v's own axis [1, 1, 1], which keep it
+    // in place, make sure both outcomes are seen
+    let mut rs = randoms::<T>(14, 300);
+    let diagonal = [T::one(); 3];
+    rs.extend((0..20).map(|k| Rotation::from_axis_angle(diagonal, T::lit(0.3 * k as f64 - 3.0)).unwrap()));
     let mut errors = 0;
     for r in &rs {
         let p = r.apply(v);

@@ -6,7 +6,7 @@
 mod interop_common;
 
 use glam::{Affine3A, DAffine3, DMat3, DQuat, DVec3, Mat3, Quat, Vec3, Vec3A};
-use interop_common::{rotations, transforms, vec_error, vectors};
+use interop_common::{point_error, rotations, transforms, vec_error, vectors};
 use quatkit::{Error, Quaternion, RigidTransform, Rotation};
 
 /// One scalar type's checks: `$t`, glam's quaternion, matrix and vector types.
@@ -97,7 +97,7 @@ macro_rules! glam_affine_checks {
                 assert_eq!(back.translation(), t.translation());
                 assert!(back.rotation().angle_to(t.rotation()) <= 8.0 * <$t>::EPSILON, "{i}");
                 for p in vectors::<$t>() {
-                    worst = worst.max(vec_error(a.transform_point3(p.into()).to_array(), t.apply(p)));
+                    worst = worst.max(point_error(a.transform_point3(p.into()).to_array(), t.apply(p), p, t.translation()));
                     worst = worst.max(vec_error(a.transform_vector3(p.into()).to_array(), t.rotation().apply(p)));
                 }
                 // composition: "s first, then t" is t * s in both

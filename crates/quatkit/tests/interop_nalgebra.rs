@@ -5,7 +5,7 @@
 
 mod interop_common;
 
-use interop_common::{rotations, transforms, vec_error, vectors};
+use interop_common::{point_error, rotations, transforms, vec_error, vectors};
 use nalgebra as na;
 use quatkit::{Error, Quaternion, Real, RigidTransform, Rotation};
 
@@ -110,9 +110,9 @@ fn run_transforms<T: Real + na::RealField>() {
         for p in vectors::<T>() {
             let want = t.apply(p);
             let got = iso * na::Point3::from(p);
-            worst = worst.max(vec_error([got.x, got.y, got.z], want));
+            worst = worst.max(point_error([got.x, got.y, got.z], want, p, t.translation()));
             let h = m * na::Vector4::new(p[0], p[1], p[2], T::one());
-            worst = worst.max(vec_error([h.x, h.y, h.z], want));
+            worst = worst.max(point_error([h.x, h.y, h.z], want, p, t.translation()));
         }
         // composition: "s first, then t" is t * s in both
         let s = ts[(i + 3) % ts.len()];

@@ -35,6 +35,14 @@ pub fn vec_error<T: Real>(a: [T; 3], b: [T; 3]) -> f64 {
     (0..3).map(|i| (a[i].as_f64() - b[i].as_f64()).abs()).fold(0.0, f64::max) / scale
 }
 
+/// The largest componentwise difference of two images of the point `p` under a transform
+/// with translation `t`, relative to the largest component of `p` and `t` (or 1): the size
+/// of the terms `R p` and `t` that are summed, which may cancel in the result.
+pub fn point_error<T: Real>(a: [T; 3], b: [T; 3], p: [T; 3], t: [T; 3]) -> f64 {
+    let scale = p.iter().chain(&t).fold(1.0f64, |m, x| m.max(x.as_f64().abs()));
+    (0..3).map(|i| (a[i].as_f64() - b[i].as_f64()).abs()).fold(0.0, f64::max) / scale
+}
+
 /// Rigid transforms: every rotation of [`rotations`] (both signs of the quaternion) paired
 /// with a translation from a list that cycles through zero, small, unit-sized, large and
 /// mixed-sign ones.
