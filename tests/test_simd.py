@@ -23,8 +23,10 @@ out = {}
 for dtype in (np.float64, np.float32):
     for n in (1, 7, 37, 70_001):
         rng = np.random.default_rng(n)
-        a = quatkit.Rotation.random(n, rng=1).astype(dtype)
-        b = quatkit.Rotation.random(n, rng=2).astype(dtype)
+        # inputs that are the same at every level (from_quat is bit for bit in float64; random's
+        # vector sin/cos are not, and are compared below)
+        a = quatkit.Rotation.from_quat(rng.standard_normal((n, 4))).astype(dtype)
+        b = quatkit.Rotation.from_quat(rng.standard_normal((n, 4))).astype(dtype)
         v = rng.standard_normal((n, 3)).astype(dtype)
         q = rng.standard_normal((n, 4)).astype(dtype)
         t = rng.random(n).astype(dtype)
@@ -39,11 +41,12 @@ for dtype in (np.float64, np.float32):
         out[key + "as_rotvec"] = a.as_rotvec()
         out[key + "from_rotvec"] = quatkit.Rotation.from_rotvec(3 * v).as_quat()
         out[key + "slerp"] = quatkit.slerp(a, b, t).as_quat()
+        out[key + "random"] = quatkit.Rotation.random(n, rng=3, dtype=dtype).as_quat()
 np.savez(sys.argv[1], **out)
 """
 
 EXACT = {"compose", "inv", "apply", "as_matrix"}  # bit for bit the scalar method (float64)
-UNIT = {"compose", "inv", "from_quat", "from_rotvec", "slerp"}
+UNIT = {"compose", "inv", "from_quat", "from_rotvec", "slerp", "random"}
 
 
 def run(level: str | None, path: str) -> dict:

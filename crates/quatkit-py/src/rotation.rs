@@ -437,8 +437,9 @@ impl PyRotation {
 
     /// random(shape=(), rng=None, *, dtype=numpy.float64) -> Rotation
     ///
-    /// Uniformly random rotations (Haar measure on SO(3)): four standard normals, normalised.
-    /// The angle has density ``(1 − cos θ)/π``. ``rng`` is ``None`` (fresh OS entropy), an int
+    /// Uniformly random rotations (Haar measure on SO(3)), by Shoemake's method (Graphics Gems
+    /// III, 1992): three uniforms, two sines and cosines per rotation, in SIMD lanes. The angle
+    /// has density ``(1 − cos θ)/π``. ``rng`` is ``None`` (fresh OS entropy), an int
     /// seed, or a ``numpy.random.Generator`` (one 64-bit draw from it seeds quatkit's PCG-64
     /// streams, so results do not depend on the number of threads).
     #[staticmethod]

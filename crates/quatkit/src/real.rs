@@ -3,7 +3,7 @@
 //! [`Real`] is a sealed trait over [`num_traits::Float`] that adds the few
 //! numerical helpers the rest of the crate needs and that `Float` lacks: an
 //! overflow- and underflow-safe Euclidean norm, a small-argument-safe `sinc`,
-//! standard-normal sampling, and per-type tolerances.
+//! standard-normal and uniform sampling, and per-type tolerances.
 
 use core::fmt::{Debug, Display, LowerExp};
 use num_traits::{Float, FloatConst};
@@ -40,6 +40,12 @@ pub trait Real:
 
     /// Draws one sample of the standard normal distribution N(0, 1).
     fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> Self;
+
+    /// Three independent uniform variates on `[0, 1)`, multiples of the type's `ε/2`
+    /// (2⁻⁵³ for `f64`, 2⁻²⁴ for `f32`), for [`batch::random`](crate::batch::random):
+    /// `f64` takes the top 53 bits of each of three 64-bit draws, `f32` the top 24 bits of
+    /// three of the four 32-bit halves of two draws.
+    fn uniforms3<R: Rng + ?Sized>(rng: &mut R) -> [Self; 3];
 
     /// `xs` as `f64` records when `Self` is `f64` (the same slice), `None` for `f32`: for
     /// kernels that work in `f64` whatever the input precision and have an `f64`-only fast
@@ -106,6 +112,12 @@ impl Real for f64 {
         StandardNormal.sample(rng)
     }
 
+    #[inline(always)]
+    fn uniforms3<R: Rng + ?Sized>(rng: &mut R) -> [f64; 3] {
+        const SCALE: f64 = 1.0 / (1u64 << 53) as f64;
+        core::array::from_fn(|_| (rng.next_u64() >> 11) as f64 * SCALE)
+    }
+
     #[inline]
     fn as_f64_records<const N: usize>(xs: &[[f64; N]]) -> Option<&[[f64; N]]> {
         Some(xs)
@@ -139,6 +151,13 @@ impl Real for f32 {
     #[inline]
     fn sample_standard_normal<R: Rng + ?Sized>(rng: &mut R) -> f32 {
         StandardNormal.sample(rng)
+    }
+
+    #[inline(always)]
+    fn uniforms3<R: Rng + ?Sized>(rng: &mut R) -> [f32; 3] {
+        const SCALE: f32 = 1.0 / (1u32 << 24) as f32;
+        let (a, b) = (rng.next_u64(), rng.next_u64());
+        [(a >> 40) as f32 * SCALE, ((a >> 8) & 0xFF_FFFF) as f32 * SCALE, (b >> 40) as f32 * SCALE]
     }
 
     #[inline]

@@ -22,17 +22,30 @@ fn critical() -> f64 {
     1.949 / (N as f64).sqrt()
 }
 
-fn sample(seed: u64) -> Vec<Rotation<f64>> {
+/// `N` rotations from `Rotation::random`, and from `batch::random` in `f64` and in `f32`
+/// (whose uniforms are drawn differently: 24-bit halves), each tested alike.
+fn samples(seed: u64) -> [(&'static str, Vec<Rotation<f64>>); 3] {
     let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
-    (0..N).map(|_| Rotation::random(&mut rng)).collect()
+    let single = (0..N).map(|_| Rotation::random(&mut rng)).collect();
+    let mut b64 = vec![[0.0f64; 4]; N];
+    batch::random(&mut b64, seed + 1000).unwrap();
+    let mut b32 = vec![[0.0f32; 4]; N];
+    batch::random(&mut b32, seed + 2000).unwrap();
+    let r = |q: [f64; 4]| Rotation::from_quaternion(q.into()).unwrap();
+    [
+        ("Rotation::random", single),
+        ("batch::random f64", b64.into_iter().map(r).collect()),
+        ("batch::random f32", b32.into_iter().map(|q| r(q.map(f64::from))).collect()),
+    ]
 }
 
 #[test]
 fn angle_follows_the_haar_cdf() {
-    let rs = sample(11);
-    let d = ks(rs.iter().map(|r| r.angle()).collect(), |t| (t - t.sin()) / PI);
-    println!("[random] KS D of the rotation angle vs (θ − sin θ)/π: {d:.2e} (critical {:.2e})", critical());
-    assert!(d < critical());
+    for (what, rs) in samples(11) {
+        let d = ks(rs.iter().map(|r| r.angle()).collect(), |t| (t - t.sin()) / PI);
+        println!("[random] {what}: KS D of the rotation angle vs (θ − sin θ)/π: {d:.2e} (critical {:.2e})", critical());
+        assert!(d < critical(), "{what}");
+    }
     // …and a non-uniform sampler fails the same test (the test has power):
     let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(12);
     let naive: Vec<f64> = (0..N)
@@ -47,23 +60,25 @@ fn angle_follows_the_haar_cdf() {
 #[test]
 fn axes_are_uniform_on_the_sphere() {
     // For a uniform direction on S², each coordinate is uniform on [−1, 1] (Archimedes).
-    let rs = sample(21);
-    for c in 0..3 {
-        let d = ks(rs.iter().map(|r| r.to_axis_angle().0[c]).collect(), |x| (x + 1.0) / 2.0);
-        println!("[random] KS D of axis component {c} vs U(−1, 1): {d:.2e}");
-        assert!(d < critical());
+    for (what, rs) in samples(21) {
+        for c in 0..3 {
+            let d = ks(rs.iter().map(|r| r.to_axis_angle().0[c]).collect(), |x| (x + 1.0) / 2.0);
+            println!("[random] {what}: KS D of axis component {c} vs U(−1, 1): {d:.2e}");
+            assert!(d < critical(), "{what}");
+        }
     }
 }
 
 #[test]
 fn rotated_vectors_are_uniform_and_the_group_is_invariant() {
     // Haar measure: R e_z is uniform on S², and so is (R0 R) e_z for a fixed R0.
-    let rs = sample(31);
     let r0 = Rotation::from_rotvec([0.4, -1.1, 2.0]).unwrap();
-    let z: Vec<f64> = rs.iter().map(|r| r.apply([0.0, 0.0, 1.0])[2]).collect();
-    let z0: Vec<f64> = rs.iter().map(|r| (r0 * *r).apply([0.0, 0.0, 1.0])[0]).collect();
-    assert!(ks(z, |x| (x + 1.0) / 2.0) < critical());
-    assert!(ks(z0, |x| (x + 1.0) / 2.0) < critical());
+    for (what, rs) in samples(31) {
+        let z: Vec<f64> = rs.iter().map(|r| r.apply([0.0, 0.0, 1.0])[2]).collect();
+        let z0: Vec<f64> = rs.iter().map(|r| (r0 * *r).apply([0.0, 0.0, 1.0])[0]).collect();
+        assert!(ks(z, |x| (x + 1.0) / 2.0) < critical(), "{what}");
+        assert!(ks(z0, |x| (x + 1.0) / 2.0) < critical(), "{what}");
+    }
 }
 
 #[test]

@@ -586,6 +586,23 @@ fn slerp_agrees_with_the_scalar_method() {
     slerp_case::<f32>();
 }
 
+fn random_case<T: Real>() {
+    for n in LENGTHS {
+        let (reference, others) = at_each_level(|| every_output!(n, |o| batch::random(o, 5)).unwrap());
+        assert!(reference.iter().all(|q| unit_error(*q) <= 2.0), "random, scalar level, n={n}: not unit");
+        for (l, got) in others {
+            // the vector sin/cos against libm's: a few ulp, unit to 2 ulp
+            check_quats::<T>(&format!("random {l:?} n={n}"), &got, &reference, trig_ulps::<T>(), true);
+        }
+    }
+}
+
+#[test]
+fn random_agrees_with_the_scalar_method() {
+    random_case::<f64>();
+    random_case::<f32>();
+}
+
 // ---------------------------------------------------------------- rigid motions
 
 fn random_transforms<T: Real>(n: usize, seed: u64, translation_scale: f64) -> Vec<[T; 7]> {

@@ -248,15 +248,34 @@ pub fn nlerp<T: Real>(q0: &[[T; 4]], q1: &[[T; 4]], h: &[T], out: impl Output<[T
     map3(("q0", q0), ("q1", q1), ("h", h), out, |a, b, h| rot(a).nlerp(rot(b), h).to_array())
 }
 
-/// Fills `out` with uniformly random rotations ([`Rotation::random`]), reproducibly from
-/// `seed`: element `i` is draw `i mod 4096` of stream `i / 4096` of a PCG-64 generator
-/// seeded by `(seed, stream)`, so the result does not depend on the number of threads or on
-/// how the work is split (a run of work that starts inside a stream replays its first draws).
+/// Fills `out` with uniformly random rotations, reproducibly from `seed`: element `i` is
+/// draw `i mod 4096` of stream `i / 4096` of a PCG-64 generator seeded by `(seed, stream)`,
+/// so the result does not depend on the number of threads or on how the work is split (a
+/// run of work that starts inside a stream replays its first draws). Shoemake's method in
+/// SIMD lanes (`src/random.rs`: three uniforms per rotation, [`Real::uniforms3`]), not
+/// [`Rotation::random`]'s normals; bit for bit the same on one instruction set, within a few
+/// ulp of the scalar level's (libm's sines) on another.
 ///
 /// # Errors
 /// [`Error::OutOfMemory`] if `out` is an [`Append`] whose buffer cannot be allocated.
 pub fn random<T: Real>(out: impl Output<[T; 4]>, seed: u64) -> Result<(), Error> {
-    random_streams(out, seed, |rng, block| block.iter_mut().for_each(|o| *o = Rotation::<T>::random(rng).to_array()))
+    // The uniforms are drawn in order; Shoemake's map runs in lanes on every block (short
+    // ones too, padded), so that the values do not depend on how the batch is cut; the
+    // scalar level runs the scalar map.
+    const CHUNK: usize = 256;
+    let isa = crate::simd::Isa::current();
+    random_streams(out, seed, |rng, block| {
+        for chunk in block.chunks_mut(CHUNK) {
+            let mut u = [[T::zero(); 3]; CHUNK];
+            let u = &mut u[..chunk.len()];
+            u.iter_mut().for_each(|x| *x = T::uniforms3(rng));
+            match isa {
+                // every lane of Shoemake's kernel is valid: no error to report
+                Some(isa) => crate::simd::run::lanes1(isa, &crate::simd::random::Shoemake, u, chunk).unwrap_or(()),
+                None => chunk.iter_mut().zip(u.iter()).for_each(|(o, &x)| *o = Rotation::<T>::from_uniforms(x).to_array()),
+            }
+        }
+    })
 }
 
 /// Fills `out` with draws, element `i` being draw `i mod 4096` of stream `i / 4096` of a

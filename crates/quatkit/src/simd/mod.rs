@@ -38,6 +38,7 @@ pub(crate) mod interp;
 pub(crate) mod math;
 pub(crate) mod mean;
 pub(crate) mod matrix;
+pub(crate) mod random;
 pub(crate) mod rigid;
 pub(crate) mod rotation;
 pub(crate) mod run;

@@ -203,3 +203,17 @@ runner!(
     /// `out[i] = k(a[i], b[i], c[i])`, broadcasting length-1 inputs.
     run3, Kernel3, Block3, a: A, b: B, c: C
 );
+
+/// `out[i] = k(a[i])` for one block on `isa`, every element through the lanes whatever the
+/// block's length (the last group padded): for a kernel whose results must not depend on
+/// how a batch is cut into blocks (the random rotations, whose blocks follow the
+/// generator's streams, [`crate::batch::random`]).
+///
+/// # Panics
+/// If `a` and `out` differ in length (the caller sizes both).
+pub(crate) fn lanes1<T: Lanes, K: Kernel1<T>>(isa: Isa, k: &K, a: &[K::A], out: &mut [K::O]) -> Result<(), Error> {
+    assert_eq!(a.len(), out.len(), "lanes1: input and output lengths");
+    let first = AtomicUsize::new(usize::MAX);
+    isa.dispatch(Block1 { k, a: Arg::Each(a), start: 0, out, first: &first });
+    failure(first, |i| k.scalar(a[i]))
+}
