@@ -5,13 +5,15 @@
 //!   and its angular speed is not constant.
 //! * [`Rotation::nlerp`] — the same on the shortest path (`q1` flipped when `q0·q1 < 0`).
 //! * [`Rotation::slerp`] — constant angular speed on the shortest path:
-//!   `Slerp(q0, q1, h) = (q1 q0*)^h q0`, evaluated in the equivalent sin-weights form
-//!   `[sin((1−h)Ω) q0 + sin(hΩ) q1] / sin Ω`, with `Ω/2 = atan2(|q1 − q0|, |q1 + q0|)` and the
-//!   weights formed from the one angle `hΩ` and those two norms (`sin Ω` as a ratio of them,
-//!   never `sin` of a rounded `Ω`), so it is exact to rounding at every separation: no switch
-//!   to Lerp for nearly equal inputs (the small `sin(hΩ)` and `sin Ω` keep their relative
-//!   accuracy), and on the shortest path `Ω ≤ π/2`, so nearly opposite rotations are
-//!   well-conditioned too.
+//!   `Slerp(q0, q1, h) = (q1 q0*)^h q0`, equal to the sin-weights form
+//!   `[sin((1−h)Ω) q0 + sin(hΩ) q1] / sin Ω` and evaluated in the midpoint form
+//!   `m cos φ + t sin φ`: `m = (q0 + q1)/|q0 + q1|` and `t = (q1 − q0)/|q1 − q0|` are the
+//!   arc's midpoint and its unit tangent there, `Ω/2 = atan2(|q1 − q0|, |q1 + q0|)` and
+//!   `φ = (h − ½)Ω`. One angle, no `sin Ω` to divide by, so it is exact to rounding at every
+//!   separation (no switch to Lerp for nearly equal inputs), and on the shortest path
+//!   `Ω ≤ π/2`, so nearly opposite rotations are well-conditioned too. Its error is first order
+//!   in that of `Ω` (`|h − ½|` times it), which the sine weights cancel near the ends: against
+//!   mpmath 3.6e-16 rad where they gave 3.1e-16, for a third of the sines.
 
 use crate::error::{Error, Num};
 use crate::quaternion::Quaternion;
@@ -60,10 +62,9 @@ impl<T: Real> Rotation<T> {
     /// Spherical linear interpolation on the shortest path, `h ∈ [0, 1]` (other `h`
     /// extrapolate along the same great circle). `slerp(r0, r1, 0) = r0` and
     /// `slerp(r0, r1, 1) = ±r1` exactly; the result is unit to 2 ulp for every finite `h`,
-    /// `slerp(identity, r, 1e300)` included. The weights `sin((1 − h)Ω)/sin Ω` and
-    /// `sin(hΩ)/sin Ω` come from the one angle `hΩ` and the two norms `|q1 − q0|`, `|q1 + q0|`;
-    /// far outside `[−4, 5]` the tangent form `q0 cos(hΩ) + u sin(hΩ)` takes over, its unit
-    /// tangent `u` formed without cancellation.
+    /// `slerp(identity, r, 1e300)` included. Evaluated in the midpoint form (the module's
+    /// docs): one sine and cosine of `(h − ½)Ω`; far outside `[−4, 5]` the tangent form
+    /// `q0 cos(hΩ) + u sin(hΩ)` takes over, its unit tangent `u` formed without cancellation.
     ///
     /// ```
     /// use quatkit::Rotation;
@@ -109,7 +110,7 @@ impl<T: Real> Rotation<T> {
     pub fn slerp_power(self, other: Self, h: T) -> Self {
         let (q0, q1) = aligned(self, other);
         // q1 q0* has scalar part q0·q1 ≥ 0: its logarithm is the short way (a half turn
-        // exactly keeps the direction it is given, as the sin-weights form does).
+        // exactly keeps the direction it is given, as the midpoint form does).
         let delta = log_unit(q1 * q0.conj());
         let step = Rotation::from_rotvec_unchecked([delta[0] * h, delta[1] * h, delta[2] * h]);
         step * Rotation::from_quaternion_unchecked(q0)

@@ -67,7 +67,7 @@ fn rotation_vector_exp_and_log_within_2_ulp() {
 
 #[test]
 fn slerp_within_1e15_rad() {
-    let mut worst = Worst::new("slerp (sin-weights form)", "rad");
+    let mut worst = Worst::new("slerp (midpoint form)", "rad");
     let mut worst_pow = Worst::new("slerp (power form (q1 q0*)^h q0)", "rad");
     let mut norm = Worst::new("slerp: | |q| - 1 |", "ulp");
     for (i, c) in section("slerp").iter().enumerate() {

@@ -112,7 +112,7 @@ fn slerp_is_unit_constant_speed_and_shortest<T: Real>(r0: Rotation<T>, a: [T; 3]
     within!(r0.slerp(r1, T::one()).angle_to(r1), eps::<T>(4.5), "slerp(1) = r1");
     // The two forms round differently, ≤ ~4.5 ε each from the exact slerp (the mpmath
     // vectors, f64), so they differ by up to ~9 ε (seen 6.9 ε): 12 ε.
-    within!(s.angle_to(r0.slerp_power(r1, h)), eps::<T>(12.0), "sin-weights = power form");
+    within!(s.angle_to(r0.slerp_power(r1, h)), eps::<T>(12.0), "midpoint = power form");
     let n = r0.nlerp(r1, h);
     within!(n.norm_error().abs(), eps::<T>(4.0), "|nlerp| = 1");
     within!(r0.angle_to(n), total + eps::<T>(4.5), "nlerp stays on the short arc");

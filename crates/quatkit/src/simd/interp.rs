@@ -1,8 +1,7 @@
-//! The Slerp lane kernel: [`Rotation::slerp`]'s sin-weights form with its cases as masks —
-//! `h = 0`, `h = 1` and `Ω = 0` select an end exactly, the weights are `sin(gΩ)/sin Ω` and
-//! `sin(hΩ)/sin Ω` at every `Ω` (see the kernel), and the far parameters (`h < −4` or
-//! `h > 5`, the scalar method's own far form) and the lanes whose norms are not summed
-//! directly go to the scalar method.
+//! The Slerp lane kernel: [`Rotation::slerp`]'s midpoint form `m cos φ + t sin φ` with its
+//! cases as masks — `h = 0`, `h = 1` and `Ω = 0` select an end exactly — and the far
+//! parameters (`h < −4` or `h > 5`, the scalar method's own far form) and the lanes whose
+//! norms are not summed directly go to the scalar method.
 
 use super::math::{atan2, sin_cos};
 use super::rotation::{direct_norm_ok, from_product};

@@ -11,7 +11,7 @@ use crate::Rotation;
 /// `q(t) = Slerp(qᵢ, qᵢ₊₁, (t − tᵢ)/hᵢ) = Exp((t − tᵢ) Δᵢ/hᵢ) qᵢ`, `Δᵢ = Log(qᵢ₊₁ qᵢ*)`,
 ///
 /// the lecture's `(q₁ q₀*)ʰ q₀` on the shortest path, evaluated by
-/// [`Rotation::slerp`] (sin-weights form, exact at every separation). The angular velocity
+/// [`Rotation::slerp`] (midpoint form, exact at every separation). The angular velocity
 /// is constant on each segment, `ω = Δᵢ/hᵢ` (world frame), and the angular acceleration is
 /// zero; both jump at the knots (C⁰ only). At a knot the rates are those of the segment that
 /// starts there (the last segment's at `tₙ`).
