@@ -84,7 +84,8 @@ impl<T: Real> Rotation<T> {
         }
         // Ω: the angle between q0 and q1 as 4-vectors, half the rotation angle between them.
         let d = q1 - q0;
-        let (dn, an) = (d.norm(), (q0 + q1).norm());
+        let a = q0 + q1;
+        let (dn, an) = (d.norm(), a.norm());
         let omega = T::lit(2.0) * dn.atan2(an);
         if omega == T::zero() {
             return Rotation::from_quaternion_unchecked(q0);
@@ -101,7 +102,7 @@ impl<T: Real> Rotation<T> {
         // normalised midpoint at h = ½.
         let phi = (h - T::lit(0.5)) * omega;
         let (s, c) = phi.sin_cos();
-        Rotation::from_product((q0 + q1) * (c / an) + d * (s / dn))
+        Rotation::from_product(a * (c / an) + d * (s / dn))
     }
 
     /// Slerp in the lecture's power form, `(q1 q0*)^h q0`, evaluated through the rotation

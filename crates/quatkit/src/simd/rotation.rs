@@ -173,7 +173,7 @@ impl<T: Real> Kernel1<T> for ToMatrix {
         let (ww, xx, yy, zz) = (w * w, x * x, y * y, z * z);
         let (xy, xz, yz) = (x * y, x * z, y * z);
         let (sx, sy, sz) = (w * x, w * y, w * z);
-        // as the scalar method: each diagonal entry from the smaller of its two pairs
+        // as the scalar method: each diagonal entry as the difference of its two pairs
         let half = two * w.lit(0.5);
         let diagonal = |pair: V<S, T>, rest: V<S, T>| (pair - rest) * half;
         let m = [
